@@ -1,0 +1,5 @@
+find_package(nlohmann_json 3 REQUIRED)  # summary.json: a well-kept, header-only JSON library from Debian
+
+add_executable(gouge-shear gouge_shear.cpp)
+target_link_libraries(gouge-shear PRIVATE gouge::gouge gouge_project_options nlohmann_json::nlohmann_json)
+install(TARGETS gouge-shear RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,90 @@
+#pragma once
+// Inelastic Signorini–Coulomb law (Moreau 1988; Jean 1999), 2 unknowns per
+// contact: R = (r_n, r_t), U = (ũ_n, u_t).
+//   r_n ≥ 0, ũ_n ≥ 0, r_n ũ_n = 0;
+//   |r_t| ≤ μ r_n, u_t = 0 if |r_t| < μ r_n, r_t = −μ r_n sign(u_t) if u_t ≠ 0.
+// Exact local solve: cases tried in the order open, stick, slide+ (u_t > 0),
+// slide− (u_t < 0); the first admissible wins (see solve_by_cases).
+#include <cmath>
+
+#include "gouge/core/error.hpp"
+#include "gouge/law/concepts.hpp"
+#include "gouge/law/cone_projection.hpp"
+#include "gouge/law/local_problem.hpp"
+
+namespace gouge {
+
+/// Coulomb sliding friction with coefficient μ_s and no rolling resistance.
+struct Coulomb {
+    static constexpr int dofs = 2;  ///< (r_n, r_t)
+    double mu_s = 0.4;              ///< sliding friction coefficient
+
+    explicit Coulomb(double mu = 0.4) : mu_s(mu) {
+        require(mu >= 0.0 && std::isfinite(mu), "Coulomb: the friction coefficient must be >= 0");
+    }
+    /// μ_s of every contact of this law.
+    [[nodiscard]] double sliding_coefficient() const { return mu_s; }
+    /// No rolling resistance.
+    [[nodiscard]] double roll_limit(double /*branch_length*/) const { return 0.0; }
+
+    /// The law's cases in their order of trial.
+    static constexpr std::array<LocalCase, 4> cases{{
+        {true, Mode::stick, Mode::stick},
+        {false, Mode::stick, Mode::stick},
+        {false, Mode::positive, Mode::stick},
+        {false, Mode::negative, Mode::stick},
+    }};
+
+    /// Exact solution of the 2×2 local problem (closed forms of each case).
+    [[nodiscard]] static LocalVector<2> solve(const LocalProblem<2>& p, LocalCase* which = nullptr) {
+        const double bn = p.b[0], bt = p.b[1];
+        if (bn >= 0.0) {  // open
+            if (which) *which = cases[0];
+            return {0.0, 0.0};
+        }
+        const double Wnn = p.W[0], Wnt = p.W[1], Wtt = p.W[3], mu = p.mu;
+        const double eps_r = local_case_tolerance * (-bn / Wnn);
+        const double eps_u = local_case_tolerance * std::max(-bn, std::abs(bt));
+        const double det = Wnn * Wtt - Wnt * Wnt;
+        // stick: W R = −b
+        const double rn = (-bn * Wtt + bt * Wnt) / det;
+        const double rt = (-bt * Wnn + bn * Wnt) / det;
+        if (rn >= -eps_r && std::abs(rt) <= mu * rn + eps_r) {
+            if (which) *which = cases[1];
+            return {rn, rt};
+        }
+        // slide+: r_t = −μ r_n, ũ_n = 0
+        const double dp = Wnn - mu * Wnt;
+        if (dp > 0.0) {
+            const double r = -bn / dp;
+            if (bt + (Wnt - mu * Wtt) * r >= -eps_u) {
+                if (which) *which = cases[2];
+                return {r, -mu * r};
+            }
+        }
+        // slide−: r_t = +μ r_n
+        const double dm = Wnn + mu * Wnt;
+        if (dm > 0.0) {
+            const double r = -bn / dm;
+            if (bt + (Wnt + mu * Wtt) * r <= eps_u) {
+                if (which) *which = cases[3];
+                return {r, mu * r};
+            }
+        }
+        return solve_by_cases(p, cases, which);  // round-off at a case boundary
+    }
+
+    /// |R − Π_K(R − ρ Ũ)|² with Ũ = (ũ_n + μ|u_t|, u_t) (De Saxcé's modified velocity).
+    [[nodiscard]] static double natural_map_residual(const LocalProblem<2>& p, const LocalVector<2>& R,
+                                                     double rho) {
+        const auto U = local_velocity(p, R);
+        const std::array<double, 2> y{R[0] - rho * (U[0] + p.mu * std::abs(U[1])), R[1] - rho * U[1]};
+        const auto q = project_on_friction_cone(y, p.mu);
+        const double e0 = R[0] - q[0], e1 = R[1] - q[1];
+        return e0 * e0 + e1 * e1;
+    }
+};
+
+static_assert(ContactLaw<Coulomb>);
+
+}  // namespace gouge

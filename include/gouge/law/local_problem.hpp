@@ -1,0 +1,198 @@
+#pragma once
+// The local problem of one contact (physics.md §3): U = b + W R, with
+// R = (r_n, r_t[, m]) the local impulses, U = (ũ_n, u_t[, w]) the local
+// velocities, b the "free" local velocity (all other impulses fixed) and W the
+// contact's symmetric positive definite Delassus block.
+//
+// The inelastic Signorini–Coulomb law and the rolling friction law
+// (Estrada, Taboada & Radjai 2008) are finite unions of linear cases. Every
+// case is a small linear solve plus sign and bound checks, so the local
+// problem is solved exactly. This header holds the case machinery shared by
+// the laws; each law header states its case order.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <type_traits>
+#include <cstdint>
+
+namespace gouge {
+
+/// Local vector of a contact with D unknowns: (normal, tangential[, rolling]).
+template <int D>
+using LocalVector = std::array<double, D>;
+
+/// Row-major symmetric D×D Delassus block.
+template <int D>
+using LocalMatrix = std::array<double, D * D>;
+
+/// One contact's local problem: find R with U = b + W R obeying the law.
+template <int D>
+struct LocalProblem {
+    LocalMatrix<D> W{};   ///< Delassus block (SPD)
+    LocalVector<D> b{};   ///< free local velocity, gap term included in b[0]
+    double mu = 0.0;      ///< sliding friction coefficient μ_s
+    double roll_limit = 0.0;  ///< μ_r |ℓ| (D = 3 only): |m| ≤ roll_limit · r_n
+};
+
+/// The state a tangential (or rolling) unknown is in for one case.
+enum class Mode : std::uint8_t {
+    stick,     ///< relative velocity zero, impulse inside its bound
+    positive,  ///< relative velocity > 0, impulse = −bound
+    negative,  ///< relative velocity < 0, impulse = +bound
+};
+
+/// Which case of the law a local solution satisfies.
+struct LocalCase {
+    bool open = true;              ///< R = 0
+    Mode tangential = Mode::stick;  ///< sliding state (when closed)
+    Mode rolling = Mode::stick;     ///< rolling state (when closed, D = 3)
+};
+
+/// Relative tolerance of the case checks: a case is admissible when every
+/// sign and bound holds to this fraction of the problem's scales.
+inline constexpr double local_case_tolerance = 1e-13;
+
+/// U = b + W R.
+template <int D>
+[[nodiscard]] inline LocalVector<D> local_velocity(const LocalProblem<D>& p, const std::type_identity_t<LocalVector<D>>& R) {
+    LocalVector<D> U = p.b;
+    for (int r = 0; r < D; ++r)
+        for (int c = 0; c < D; ++c) U[r] += p.W[r * D + c] * R[c];
+    return U;
+}
+
+/// Scales for relative checks: a velocity |b|∞ and an impulse |b|∞ / W_nn.
+template <int D>
+struct LocalScales {
+    double velocity;
+    double impulse;
+    explicit LocalScales(const LocalProblem<D>& p) {
+        double v = 0.0;
+        for (double x : p.b) v = std::max(v, std::abs(x));
+        velocity = v > 0.0 ? v : 1.0;
+        impulse = velocity / p.W[0];
+    }
+};
+
+/// How far R, U are from satisfying the closed case `c` (0 when admissible):
+/// the sum of sign and bound violations, each relative to its scale.
+template <int D>
+[[nodiscard]] inline double case_violation(const LocalProblem<D>& p, const std::type_identity_t<LocalVector<D>>& R,
+                                           const std::type_identity_t<LocalVector<D>>& U, const LocalCase& c,
+                                           const LocalScales<D>& s) {
+    auto excess = [](double x) { return x > 0.0 ? x : 0.0; };
+    if (c.open) return excess(-U[0]) / s.velocity;
+    const double ri = std::max(s.impulse, std::abs(R[0]));
+    double v = excess(-R[0]) / ri;
+    auto check = [&](Mode m, double r, double u, double bound) {
+        switch (m) {
+            case Mode::stick: v += excess(std::abs(r) - bound) / ri; break;
+            case Mode::positive: v += excess(-u) / s.velocity; break;
+            case Mode::negative: v += excess(u) / s.velocity; break;
+        }
+    };
+    check(c.tangential, R[1], U[1], p.mu * R[0]);
+    if constexpr (D == 3) check(c.rolling, R[2], U[2], p.roll_limit * R[0]);
+    return v;
+}
+
+namespace detail {
+
+/// Solves the k×k system A z = y (k ≤ 3) by Gaussian elimination with partial
+/// pivoting; false when a pivot is zero (the case has no unique solution).
+inline bool solve_small(int k, double A[3][3], double y[3], double z[3]) {
+    for (int col = 0; col < k; ++col) {
+        int piv = col;
+        for (int r = col + 1; r < k; ++r)
+            if (std::abs(A[r][col]) > std::abs(A[piv][col])) piv = r;
+        if (!(std::abs(A[piv][col]) > 0.0)) return false;
+        if (piv != col) {
+            for (int c = 0; c < k; ++c) std::swap(A[col][c], A[piv][c]);
+            std::swap(y[col], y[piv]);
+        }
+        for (int r = col + 1; r < k; ++r) {
+            const double f = A[r][col] / A[col][col];
+            for (int c = col; c < k; ++c) A[r][c] -= f * A[col][c];
+            y[r] -= f * y[col];
+        }
+    }
+    for (int r = k - 1; r >= 0; --r) {
+        double s = y[r];
+        for (int c = r + 1; c < k; ++c) s -= A[r][c] * z[c];
+        z[r] = s / A[r][r];
+    }
+    return true;
+}
+
+}  // namespace detail
+
+/// Solves the closed case `c` (c.open false): the normal row and the row of
+/// every sticking unknown are zero; a sliding (rolling) unknown is ∓ its bound.
+/// Returns false when the case's linear system is singular.
+template <int D>
+[[nodiscard]] inline bool solve_closed_case(const LocalProblem<D>& p, const LocalCase& c, std::type_identity_t<LocalVector<D>>& R) {
+    // R = E z: column 0 carries r_n and the impulses tied to it by sliding/rolling.
+    double E[3][3] = {};
+    int rows[3] = {0, 0, 0};
+    int k = 1;
+    E[0][0] = 1.0;
+    const Mode modes[2] = {c.tangential, c.rolling};
+    const double bounds[2] = {p.mu, p.roll_limit};
+    for (int a = 1; a < D; ++a) {
+        const Mode m = modes[a - 1];
+        if (m == Mode::stick) {
+            E[a][k] = 1.0;
+            rows[k++] = a;
+        } else {
+            E[a][0] = (m == Mode::positive ? -1.0 : 1.0) * bounds[a - 1];
+        }
+    }
+    double A[3][3] = {}, y[3] = {}, z[3] = {};
+    for (int r = 0; r < k; ++r) {
+        y[r] = -p.b[rows[r]];
+        for (int col = 0; col < k; ++col) {
+            double s = 0.0;
+            for (int q = 0; q < D; ++q) s += p.W[rows[r] * D + q] * E[q][col];
+            A[r][col] = s;
+        }
+    }
+    if (!detail::solve_small(k, A, y, z)) return false;
+    for (int a = 0; a < D; ++a) {
+        double s = 0.0;
+        for (int col = 0; col < k; ++col) s += E[a][col] * z[col];
+        R[a] = s;
+    }
+    return true;
+}
+
+/// Exact local solution by enumeration of `cases` in their order: the first
+/// admissible case wins (the laws can have several solutions when W is far
+/// from diagonal and μ is large); when round-off leaves none admissible, the
+/// least-violating case is returned. `which`, when given, receives the case.
+template <int D, std::size_t N>
+[[nodiscard]] inline LocalVector<D> solve_by_cases(const LocalProblem<D>& p,
+                                                   const std::array<LocalCase, N>& cases,
+                                                   LocalCase* which = nullptr) {
+    const LocalScales<D> s(p);
+    LocalVector<D> best{};
+    LocalCase best_case{};
+    double best_violation = INFINITY;
+    for (const LocalCase& c : cases) {
+        LocalVector<D> R{};
+        if (!c.open && !solve_closed_case(p, c, R)) continue;
+        const double v = case_violation(p, R, local_velocity(p, R), c, s);
+        if (v <= local_case_tolerance) {
+            if (which) *which = c;
+            return R;
+        }
+        if (v < best_violation) {
+            best_violation = v;
+            best = R;
+            best_case = c;
+        }
+    }
+    if (which) *which = best_case;
+    return best;
+}
+
+}  // namespace gouge

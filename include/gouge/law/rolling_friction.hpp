@@ -1,0 +1,74 @@
+#pragma once
+// Coulomb sliding friction plus the rolling friction law of Estrada, Taboada
+// & Radjai (Phys. Rev. E 78, 021301, 2008), as used by Estrada et al. (2011):
+// 3 unknowns per contact, R = (r_n, r_t, m), U = (ũ_n, u_t, w), w = ω_i − ω_j.
+//   Signorini and Coulomb as in coulomb.hpp, and
+//   |m| ≤ μ_r |ℓ| r_n, w = 0 if |m| < μ_r |ℓ| r_n, m = −μ_r |ℓ| r_n sign(w) if w ≠ 0,
+// ℓ the branch vector. Exact local solve over the cases, in order: open;
+// then (tangential, rotational) = (stick, lock), (stick, roll±), (slide±, lock),
+// (slide±, roll±); the first admissible wins (see solve_by_cases).
+#include <cmath>
+
+#include "gouge/core/error.hpp"
+#include "gouge/law/concepts.hpp"
+#include "gouge/law/cone_projection.hpp"
+#include "gouge/law/local_problem.hpp"
+
+namespace gouge {
+
+/// Sliding friction μ_s and rolling friction μ_r (dimensionless: the torque
+/// limit is μ_r |ℓ| r_n).
+struct RollingFriction {
+    static constexpr int dofs = 3;  ///< (r_n, r_t, m)
+    double mu_s = 0.4;              ///< sliding friction coefficient
+    double mu_r = 0.0;              ///< rolling friction coefficient
+
+    RollingFriction(double sliding, double rolling) : mu_s(sliding), mu_r(rolling) {
+        require(sliding >= 0.0 && std::isfinite(sliding), "RollingFriction: mu_s must be >= 0");
+        require(rolling >= 0.0 && std::isfinite(rolling), "RollingFriction: mu_r must be >= 0");
+    }
+    /// μ_s of every contact of this law.
+    [[nodiscard]] double sliding_coefficient() const { return mu_s; }
+    /// The torque limit per unit normal impulse, μ_r |ℓ|.
+    [[nodiscard]] double roll_limit(double branch_length) const { return mu_r * branch_length; }
+
+    /// The law's cases in their order of trial.
+    static constexpr std::array<LocalCase, 10> cases{{
+        {true, Mode::stick, Mode::stick},
+        {false, Mode::stick, Mode::stick},
+        {false, Mode::stick, Mode::positive},
+        {false, Mode::stick, Mode::negative},
+        {false, Mode::positive, Mode::stick},
+        {false, Mode::negative, Mode::stick},
+        {false, Mode::positive, Mode::positive},
+        {false, Mode::positive, Mode::negative},
+        {false, Mode::negative, Mode::positive},
+        {false, Mode::negative, Mode::negative},
+    }};
+
+    /// Exact solution of the 3×3 local problem.
+    [[nodiscard]] static LocalVector<3> solve(const LocalProblem<3>& p, LocalCase* which = nullptr) {
+        if (p.b[0] >= 0.0) {  // open: the common case of a separating contact, no solve
+            if (which) *which = cases[0];
+            return {0.0, 0.0, 0.0};
+        }
+        return solve_by_cases(p, cases, which);
+    }
+
+    /// |R − Π_K(R − ρ Ũ)|² with Ũ = (ũ_n + μ_s|u_t| + μ_r|ℓ||w|, u_t, w).
+    [[nodiscard]] static double natural_map_residual(const LocalProblem<3>& p, const LocalVector<3>& R,
+                                                     double rho) {
+        const auto U = local_velocity(p, R);
+        const std::array<double, 3> y{
+            R[0] - rho * (U[0] + p.mu * std::abs(U[1]) + p.roll_limit * std::abs(U[2])),
+            R[1] - rho * U[1], R[2] - rho * U[2]};
+        const auto q = project_on_rolling_cone(y, p.mu, p.roll_limit);
+        double e = 0.0;
+        for (int a = 0; a < 3; ++a) e += (R[a] - q[a]) * (R[a] - q[a]);
+        return e;
+    }
+};
+
+static_assert(ContactLaw<RollingFriction>);
+
+}  // namespace gouge

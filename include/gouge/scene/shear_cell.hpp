@@ -1,0 +1,242 @@
+#pragma once
+// The simple-shear cell of the study (physics.md §5): periodic in x, a fixed
+// rough bottom wall, a rough top wall driven at constant horizontal velocity V
+// and loaded by a constant confining force σ_n L (its height is a degree of
+// freedom with mass M). Rough walls: particle–wall contacts obey a rolling
+// friction law with very large coefficients, so that a touching particle can
+// neither slide nor roll on a wall. Gravity is zero.
+//
+// Preparation: random sequential placement at a loose solid fraction, then
+// compaction by the top wall under σ_n with frictionless particles (so that
+// the packing is dense and isotropic), until the particles are at rest.
+// Shear: V = γ̇ H with γ̇ = I / (d √(ρ/σ_n)) from the target inertial number I.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "gouge/analysis/coordination.hpp"
+#include "gouge/analysis/stress.hpp"
+#include "gouge/law/coulomb.hpp"
+#include "gouge/law/rolling_friction.hpp"
+#include "gouge/law/rough_wall.hpp"
+#include "gouge/scene/packing.hpp"
+#include "gouge/scene/size_distribution.hpp"
+#include "gouge/solver/moreau_jean.hpp"
+
+namespace gouge {
+
+/// Parameters of a shear-cell run, in units of the nominal diameter d,
+/// the density ρ and the confining stress σ_n (time unit d √(ρ/σ_n)).
+struct ShearCellSettings {
+    std::size_t particles = 1000;    ///< N
+    double d_min = 0.6;              ///< smallest diameter / d
+    double d_max = 2.4;              ///< largest diameter / d
+    double width = 0.0;              ///< L / d; 0: a square cell at the dense solid fraction
+    double pressure = 1.0;           ///< σ_n
+    double density = 1.0;            ///< ρ
+    double inertial_number = 1e-3;   ///< target I = γ̇ d √(ρ/σ_n)
+    double strain = 2.0;             ///< total shear strain γ
+    double strain_per_step = 1e-4;   ///< Δγ per step (sets h = Δγ / γ̇) when dt is 0
+    double dt = 0.0;                 ///< time step; 0: from strain_per_step
+    double theta = 0.5;              ///< θ of the Moreau–Jean scheme
+    double alert = 0.02;             ///< alert distance / d
+    double tolerance = 1.666e-4;     ///< NLGS tolerance (quad norm)
+    int max_iterations = 2000;       ///< NLGS iteration cap
+    double wall_mass = 0.0;          ///< top wall mass; 0: ρ L d (one layer of grains)
+    double loose_fraction = 0.5;     ///< solid fraction of the random placement
+    int compaction_max_steps = 20000;  ///< cap on compaction steps
+    std::uint64_t seed = 1;          ///< random seed
+
+    /// Throws gouge::Error naming the first invalid setting.
+    void validate() const {
+        require(particles >= 2, "shear cell: need at least 2 particles");
+        require(d_min > 0.0 && d_max >= d_min, "shear cell: need 0 < dmin <= dmax");
+        require(width == 0.0 || width > 2.0 * (d_max + alert), "shear cell: the width must exceed 2 (dmax + alert)");
+        require(pressure > 0.0 && std::isfinite(pressure), "shear cell: the pressure must be positive");
+        require(density > 0.0 && std::isfinite(density), "shear cell: the density must be positive");
+        require(inertial_number > 0.0 && inertial_number <= 1.0, "shear cell: the inertial number must lie in (0, 1]");
+        require(strain > 0.0 && std::isfinite(strain), "shear cell: the strain must be positive");
+        require(dt >= 0.0 && std::isfinite(dt), "shear cell: dt must be >= 0 (0: automatic)");
+        require(strain_per_step > 0.0, "shear cell: the strain per step must be positive");
+        require(wall_mass >= 0.0, "shear cell: the wall mass must be >= 0 (0: automatic)");
+        require(loose_fraction > 0.05 && loose_fraction < 0.6, "shear cell: the loose fraction must lie in (0.05, 0.6)");
+    }
+};
+
+/// One sample of the cell's state, taken after a step.
+struct CellSample {
+    double strain = 0.0, time = 0.0;
+    Tensor2 stress;                ///< σ from the contacts
+    StressInvariants inv;          ///< p, q, q/p, direction, asymmetry
+    double solid_fraction = 0.0;   ///< ν = V_p / V
+    Coordination z;                ///< coordination numbers
+    double wall_syy = 0.0;         ///< −F_y / L on the particles from the top wall
+    double wall_sxy = 0.0;         ///< −F_x / L likewise (the wall's shear traction)
+    double thickness = 0.0;        ///< H
+    double inertial_number = 0.0;  ///< γ̇ d √(ρ/p) with the measured p
+    StepReport report;             ///< the step's solver report
+};
+
+/// A sheared packing of shapes S whose particle contacts follow PairLaw.
+/// S must provide S::from_diameter(d).
+template <Shape S, ContactLaw PairLaw>
+class ShearCell {
+public:
+    using Stepper = MoreauJean<S, PairLaw, RoughWall>;
+
+    /// Builds the loose packing (no stepping yet).
+    ShearCell(const ShearCellSettings& s, PairLaw law) : s_(s), law_(law), rng_(s.seed) {
+        s_.validate();
+        const UniformByVolumeFraction sizes(s_.d_min, s_.d_max);
+        mean_diameter_ = sizes.number_mean();
+        std::vector<double> d(s_.particles);
+        for (double& x : d) x = sizes(rng_);
+        double area = 0.0;
+        for (double x : d) area += S::from_diameter(x).area();
+        particle_area_ = area;
+        width_ = s_.width > 0.0 ? s_.width : std::max(std::sqrt(area / 0.82), 2.05 * (s_.d_max + s_.alert));
+        require(width_ > 2.0 * (*std::max_element(d.begin(), d.end()) + s_.alert),
+                "shear cell: too few particles for a cell this polydisperse (width < 2 dmax)");
+        double height = 0.0;
+        const auto centre = random_placement(d, width_, s_.loose_fraction, rng_, height);
+        sys_.box = PeriodicBox{width_};
+        std::uniform_real_distribution<double> angle(0.0, 2.0 * M_PI);
+        for (std::size_t k = 0; k < d.size(); ++k)
+            sys_.add_particle(S::from_diameter(d[k]), Pose{centre[k], angle(rng_)}, s_.density);
+        wall_mass_ = s_.wall_mass > 0.0 ? s_.wall_mass : s_.density * width_ * 1.0;
+        sys_.add_wall(HorizontalWall{0.0, 1.0, 0.0});
+        sys_.add_wall(HorizontalWall{height, -1.0, 0.0}, {0.0, 0.0}, wall_mass_, {0.0, -s_.pressure * width_});
+        const double gamma_rate = s_.inertial_number / (mean_diameter_ * std::sqrt(s_.density / s_.pressure));
+        shear_rate_ = gamma_rate;
+        dt_ = s_.dt > 0.0 ? s_.dt : s_.strain_per_step / gamma_rate;
+    }
+
+    /// Compacts the packing under σ_n with frictionless particles (and the
+    /// gap term g/h, which removes any overlap) until the thickness changes by
+    /// less than 1e-5 H over 200 steps, or the step cap. The falling wall is
+    /// capped at a quarter of a (5× wider) alert distance per step, so that no
+    /// contact is missed. `progress(step, thickness)` is called every 200
+    /// steps. Returns the steps made.
+    int compact(const std::function<void(int, double)>& progress = {}) {
+        StepSettings st = step_settings();
+        st.restore_penetration = true;
+        st.alert = 5.0 * s_.alert;
+        MoreauJean<S, Coulomb, RoughWall> stepper(Coulomb(0.0), RoughWall{}, st);
+        const double v_cap = 0.25 * st.alert / st.dt;
+        double h_before = thickness();
+        int k = 0;
+        compacted_ = false;
+        for (; k < s_.compaction_max_steps; ++k) {
+            stepper.step(sys_);
+            BodyMotion& top = sys_.motion[sys_.wall_body(1)];
+            top.vy = std::max(top.vy, -v_cap);  // a falling wall must not outrun the alert distance
+            if (progress && k % 200 == 0) progress(k, thickness());
+            if (k % 200 == 199) {
+                const double H = thickness();
+                if (std::abs(H - h_before) < 1e-5 * H) {
+                    compacted_ = true;
+                    ++k;
+                    break;
+                }
+                h_before = H;
+            }
+        }
+        return k;
+    }
+
+    /// Starts shearing: top wall at V = γ̇ H, particles on the linear profile.
+    void start_shear() {
+        stepper_.emplace(law_, RoughWall{}, step_settings());
+        const double H = thickness();
+        const double V = shear_rate_ * H;
+        for (std::size_t i = 0; i < sys_.particle_count(); ++i) {
+            sys_.motion[i].vx = V * (sys_.pose[i].x.y() - sys_.wall[0].y) / H;
+            sys_.motion[i].vy = 0.0;
+            sys_.motion[i].w = -0.5 * shear_rate_;
+        }
+        sys_.motion[sys_.wall_body(1)].vx = V;
+        sys_.motion[sys_.wall_body(1)].vy = 0.0;
+        sys_.wall[1].shift = 0.0;
+        time_ = 0.0;
+    }
+
+    /// One shear step and the sample after it.
+    CellSample step() {
+        CellSample c;
+        c.report = stepper_->step(sys_);
+        time_ += dt_;
+        c.time = time_;
+        c.thickness = thickness();
+        c.strain = strain();
+        const double volume = width_ * c.thickness;
+        const auto& pairs = stepper_->pair_contacts();
+        const auto& walls = stepper_->wall_contacts();
+        c.stress = stress_tensor(dt_, volume, pairs, walls);
+        c.inv = invariants(c.stress);
+        c.solid_fraction = particle_area_ / volume;
+        c.z = coordination(sys_.particle_count(), pairs, walls);
+        const std::uint32_t top = sys_.wall_body(1);
+        double fx = 0.0, fy = 0.0;
+        for (const auto& r : walls.rows) {
+            if (r.j != top) continue;
+            fx += (r.nx * r.R[0] - r.ny * r.R[1]) / dt_;
+            fy += (r.ny * r.R[0] + r.nx * r.R[1]) / dt_;
+        }
+        c.wall_sxy = -fx / width_;
+        c.wall_syy = -fy / width_;
+        c.inertial_number = c.inv.p > 0.0 ? shear_rate_ * mean_diameter_ * std::sqrt(s_.density / c.inv.p) : NAN;
+        return c;
+    }
+
+    /// γ = Δx / H.
+    [[nodiscard]] double strain() const { return sys_.wall[1].shift / thickness(); }
+    /// H, the distance between the walls.
+    [[nodiscard]] double thickness() const { return sys_.wall[1].y - sys_.wall[0].y; }
+    /// L.
+    [[nodiscard]] double width() const { return width_; }
+    /// The time step h.
+    [[nodiscard]] double dt() const { return dt_; }
+    /// γ̇ imposed.
+    [[nodiscard]] double shear_rate() const { return shear_rate_; }
+    /// Number mean of the diameters' distribution.
+    [[nodiscard]] double mean_diameter() const { return mean_diameter_; }
+    /// The top wall's mass M.
+    [[nodiscard]] double wall_mass() const { return wall_mass_; }
+    /// Whether the compaction reached rest before its cap.
+    [[nodiscard]] bool compacted() const { return compacted_; }
+    /// Solid fraction now.
+    [[nodiscard]] double solid_fraction() const { return particle_area_ / (width_ * thickness()); }
+    /// The bodies.
+    [[nodiscard]] const System<S>& system() const { return sys_; }
+    /// The shear stepper (after start_shear).
+    [[nodiscard]] const Stepper& stepper() const { return *stepper_; }
+    /// The settings.
+    [[nodiscard]] const ShearCellSettings& settings() const { return s_; }
+
+private:
+    StepSettings step_settings() const {
+        StepSettings st;
+        st.dt = dt_;
+        st.theta = s_.theta;
+        st.alert = s_.alert;
+        st.nlgs.tolerance = s_.tolerance;
+        st.nlgs.max_iterations = s_.max_iterations;
+        return st;
+    }
+
+    ShearCellSettings s_;
+    PairLaw law_;
+    std::mt19937_64 rng_;
+    System<S> sys_;
+    std::optional<Stepper> stepper_;
+    double mean_diameter_ = 1.0, particle_area_ = 0.0, width_ = 0.0, wall_mass_ = 0.0;
+    double shear_rate_ = 0.0, dt_ = 0.0, time_ = 0.0;
+    bool compacted_ = false;
+};
+
+}  // namespace gouge

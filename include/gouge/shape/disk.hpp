@@ -1,0 +1,29 @@
+#pragma once
+// The disk shape policy (physics.md §1): area πR², I = mR²/2.
+#include <numbers>
+
+#include "gouge/core/error.hpp"
+#include "gouge/shape/concepts.hpp"
+
+namespace gouge {
+
+/// A disk of radius R centred on its body's position.
+struct Disk {
+    double radius = 0.5;  ///< R
+
+    /// Area πR².
+    [[nodiscard]] double area() const { return std::numbers::pi * radius * radius; }
+    /// I/m = R²/2 for a uniform disk.
+    [[nodiscard]] double inertia_per_mass() const { return 0.5 * radius * radius; }
+    /// The disk is its own bounding circle.
+    [[nodiscard]] double bounding_radius() const { return radius; }
+    /// The disk of diameter d (the size a size distribution draws).
+    static Disk from_diameter(double d) {
+        require(d > 0.0, "gouge::Disk: the diameter must be positive");
+        return Disk{0.5 * d};
+    }
+};
+
+static_assert(Shape<Disk>);
+
+}  // namespace gouge

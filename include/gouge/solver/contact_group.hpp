@@ -1,0 +1,109 @@
+#pragma once
+// The contacts of one law: per contact its frame reduced to what the NLGS
+// needs (normal, lever-arm cross products, Delassus block, gap term,
+// coefficients, impulses), plus cold data for the analysis (branch vectors,
+// keys). Built from contact frames once per step; warm-started from the
+// previous step's impulses of persistent contacts (same key).
+#include <algorithm>
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+#include "gouge/collide/contact_frame.hpp"
+#include "gouge/law/concepts.hpp"
+#include "gouge/solver/system.hpp"
+
+namespace gouge {
+
+/// The NLGS's per-contact working set for a law with D unknowns.
+template <int D>
+struct ContactRow {
+    std::uint32_t i = 0, j = 0;   ///< bodies
+    double nx = 0.0, ny = 1.0;    ///< normal (tangent t = (−n_y, n_x))
+    double cni = 0.0, cti = 0.0;  ///< r_i × n, r_i × t
+    double cnj = 0.0, ctj = 0.0;  ///< r_j × n, r_j × t
+    double bias = 0.0;            ///< gap term added to u_n: max(g, 0)/h (or g/h)
+    double mu = 0.0;              ///< μ_s
+    double roll = 0.0;            ///< μ_r |ℓ| (D = 3)
+    LocalMatrix<D> W{};           ///< Delassus block
+    LocalVector<D> R{};           ///< impulses (r_n, r_t[, m])
+    LocalVector<D> U{};           ///< local velocity after this contact's last solve
+};
+
+/// Stable identity of a contact across steps: bodies and feature.
+[[nodiscard]] inline std::uint64_t contact_key(std::uint32_t i, std::uint32_t j, std::uint32_t feature) {
+    return (static_cast<std::uint64_t>(i) << 40) | (static_cast<std::uint64_t>(j) << 16) |
+           static_cast<std::uint64_t>(feature & 0xffffu);
+}
+
+/// Contacts governed by the law L.
+template <ContactLaw L>
+struct ContactGroup {
+    using law_type = L;                      ///< the contact law
+    static constexpr int dofs = L::dofs;     ///< unknowns per contact
+    std::vector<ContactRow<L::dofs>> rows;   ///< hot data, in sweep order
+    std::vector<Vec2> branch;                ///< branch vectors ℓ
+    std::vector<double> gap;                 ///< gaps at the predicted configuration
+    std::vector<std::uint64_t> key;          ///< contact identities
+
+    /// Number of contacts.
+    [[nodiscard]] std::size_t size() const { return rows.size(); }
+    /// Removes every contact.
+    void clear() {
+        rows.clear();
+        branch.clear();
+        gap.clear();
+        key.clear();
+    }
+
+    /// Appends the contact of `f` under `law`; `h` the time step; the gap term
+    /// is max(g, 0)/h, or g/h when `restore_penetration`.
+    void add(const ContactFrame& f, const L& law, const std::vector<BodyMotion>& motion, double h,
+             bool restore_penetration) {
+        ContactRow<L::dofs> r;
+        r.i = f.i;
+        r.j = f.j;
+        r.nx = f.normal.x();
+        r.ny = f.normal.y();
+        const Vec2 t = perp(f.normal);
+        r.cni = cross(f.lever_i, f.normal);
+        r.cti = cross(f.lever_i, t);
+        r.cnj = cross(f.lever_j, f.normal);
+        r.ctj = cross(f.lever_j, t);
+        r.bias = (restore_penetration ? f.gap : std::max(f.gap, 0.0)) / h;
+        r.mu = law.sliding_coefficient();
+        r.roll = law.roll_limit(f.branch.norm());
+        const BodyMotion& a = motion[f.i];
+        const BodyMotion& b = motion[f.j];
+        // W = G_i M_i⁻¹ G_iᵀ + G_j M_j⁻¹ G_jᵀ, rows of G: (n, r×n), (t, r×t), (0, 0, 1)
+        const double gx[3] = {r.nx, t.x(), 0.0}, gy[3] = {r.ny, t.y(), 0.0};
+        const double gi[3] = {r.cni, r.cti, 1.0}, gj[3] = {r.cnj, r.ctj, 1.0};
+        for (int p = 0; p < L::dofs; ++p)
+            for (int q = 0; q < L::dofs; ++q)
+                r.W[p * L::dofs + q] = (a.imx + b.imx) * gx[p] * gx[q] + (a.imy + b.imy) * gy[p] * gy[q] +
+                                       a.iI * gi[p] * gi[q] + b.iI * gj[p] * gj[q];
+        rows.push_back(r);
+        branch.push_back(f.branch);
+        gap.push_back(f.gap);
+        key.push_back(contact_key(f.i, f.j, f.feature));
+    }
+
+    /// Sets the impulses of contacts present in `previous` (same key) to their
+    /// values there; the others start at zero. Returns how many were found.
+    std::size_t warm_start_from(const ContactGroup& previous) {
+        std::vector<std::pair<std::uint64_t, std::uint32_t>> index(previous.size());
+        for (std::uint32_t k = 0; k < previous.size(); ++k) index[k] = {previous.key[k], k};
+        std::sort(index.begin(), index.end());
+        std::size_t found = 0;
+        for (std::size_t c = 0; c < rows.size(); ++c) {
+            auto it = std::lower_bound(index.begin(), index.end(), std::make_pair(key[c], std::uint32_t{0}));
+            if (it != index.end() && it->first == key[c]) {
+                rows[c].R = previous.rows[it->second].R;
+                ++found;
+            }
+        }
+        return found;
+    }
+};
+
+}  // namespace gouge

@@ -1,0 +1,206 @@
+#pragma once
+// gouge's time stepper: the Moreau–Jean θ-method with nonlinear Gauss–Seidel.
+//
+//   Moreau, "Some numerical methods in multibody dynamics", Eur. J. Mech. A 13 (1994);
+//   Jean, "The non-smooth contact dynamics method", CMAME 177 (1999);
+//   Radjai & Richefeu, "Contact dynamics as a nonsmooth discrete element method",
+//   Mech. Mater. 41 (2009).
+//
+// One step of size h (physics.md §4):
+//   1. predicted configuration x_m = x + (1 − θ) h v; broad phase (CellGrid),
+//      narrow phase (collide overloads, found by ADL) → contact frames;
+//   2. contact rows: W blocks, gap terms max(g, 0)/h, warm start from the
+//      previous step's impulses of persistent contacts;
+//   3. free velocity v_free = v + h M⁻¹ F_ext, plus the warm-start impulses;
+//   4. NLGS (nlgs.hpp) to tolerance or cap; the natural-map error;
+//   5. v ← v_free + M⁻¹ H R (already done by the NLGS), and
+//      x ← x + h (θ v_new + (1 − θ) v_old).
+// Particle–particle contacts follow PairLaw, particle–wall contacts WallLaw:
+// a scene whose particles have no rolling friction carries no third unknown
+// for them.
+#include <chrono>
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "gouge/broadphase/grid.hpp"
+#include "gouge/collide/disk_disk.hpp"
+#include "gouge/collide/wall.hpp"
+#include "gouge/core/error.hpp"
+#include "gouge/solver/contact_group.hpp"
+#include "gouge/solver/nlgs.hpp"
+#include "gouge/solver/step_report.hpp"
+#include "gouge/solver/system.hpp"
+
+namespace gouge {
+
+/// Settings of the θ-method.
+struct StepSettings {
+    double dt = 1e-3;                  ///< time step h
+    double theta = 0.5;                ///< θ ∈ [0.5, 1]
+    double alert = 0.01;               ///< alert distance of the detection
+    bool restore_penetration = false;  ///< gap term g/h instead of max(g, 0)/h
+    bool compute_error = true;         ///< natural-map error every step
+    NlgsSettings nlgs;                 ///< tolerance and cap
+
+    /// Throws gouge::Error naming the first invalid setting.
+    void validate() const {
+        require(dt > 0.0 && std::isfinite(dt), "step: the time step must be positive");
+        require(theta >= 0.5 && theta <= 1.0, "step: theta must lie in [0.5, 1]");
+        require(alert >= 0.0 && std::isfinite(alert), "step: the alert distance must be >= 0");
+        require(nlgs.tolerance > 0.0, "step: the solver tolerance must be positive");
+        require(nlgs.max_iterations >= 1, "step: the iteration cap must be at least 1");
+    }
+};
+
+/// Moreau–Jean stepping of a System<S> with pair law PairLaw and wall law WallLaw.
+template <Shape S, ContactLaw PairLaw, ContactLaw WallLaw>
+class MoreauJean {
+public:
+    /// A stepper with the given laws and settings.
+    MoreauJean(PairLaw pair_law, WallLaw wall_law, StepSettings settings)
+        : pair_law_(pair_law), wall_law_(wall_law), settings_(settings) {
+        settings_.validate();
+    }
+
+    /// Advances `sys` by one step and reports on it.
+    StepReport step(System<S>& sys) {
+        using clock = std::chrono::steady_clock;
+        auto seconds = [](clock::time_point a, clock::time_point b) {
+            return std::chrono::duration<double>(b - a).count();
+        };
+        StepReport rep;
+        const double h = settings_.dt, th = settings_.theta;
+        const std::size_t n = sys.particle_count();
+        const auto t0 = clock::now();
+
+        // 1. predicted configuration and detection
+        old_ = sys.motion;
+        predicted_.resize(n);
+        centre_.resize(n);
+        bound_.resize(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            const BodyMotion& m = sys.motion[i];
+            predicted_[i].x = sys.pose[i].x + (1.0 - th) * h * Vec2(m.vx, m.vy);
+            predicted_[i].theta = sys.pose[i].theta + (1.0 - th) * h * m.w;
+            centre_[i] = predicted_[i].x;
+            bound_[i] = sys.shape[i].bounding_radius();
+        }
+        std::swap(pairs_, previous_pairs_);
+        std::swap(walls_, previous_walls_);
+        pairs_.clear();
+        walls_.clear();
+        frames_.clear();
+        wall_frames_.clear();
+        grid_.build(centre_, bound_, sys.box, settings_.alert);
+        grid_.for_each_pair([&](std::uint32_t i, std::uint32_t j, const Vec2& d) {
+            FramePair fp;
+            const Pose image_j{predicted_[i].x - d, predicted_[j].theta};
+            collide(sys.shape[i], predicted_[i], sys.shape[j], image_j, settings_.alert, fp);
+            for (int k = 0; k < fp.count; ++k) {
+                ContactFrame f = fp.frame[k];
+                f.i = i;
+                f.j = j;
+                frames_.push_back(f);
+            }
+        });
+        for (std::size_t k = 0; k < sys.wall.size(); ++k) {
+            HorizontalWall w = sys.wall[k];
+            const std::uint32_t body = sys.wall_body(k);
+            w.y += (1.0 - th) * h * sys.motion[body].vy;
+            for (std::uint32_t i = 0; i < n; ++i) {
+                FramePair fp;
+                collide(sys.shape[i], predicted_[i], w, settings_.alert, fp);
+                for (int c = 0; c < fp.count; ++c) {
+                    ContactFrame f = fp.frame[c];
+                    f.i = i;
+                    f.j = body;
+                    wall_frames_.push_back(f);
+                }
+            }
+        }
+        const auto t1 = clock::now();
+
+        // 2. contact rows and warm start
+        for (const auto& f : frames_) pairs_.add(f, pair_law_, sys.motion, h, settings_.restore_penetration);
+        for (const auto& f : wall_frames_)
+            walls_.add(f, wall_law_, sys.motion, h, settings_.restore_penetration);
+        rep.persistent_contacts = pairs_.warm_start_from(previous_pairs_) + walls_.warm_start_from(previous_walls_);
+        rep.pair_contacts = pairs_.size();
+        rep.wall_contacts = walls_.size();
+        for (double g : pairs_.gap) rep.max_overlap = std::max(rep.max_overlap, -g);
+        for (double g : walls_.gap) rep.max_overlap = std::max(rep.max_overlap, -g);
+        const auto t2 = clock::now();
+
+        // 3. free velocities, warm start
+        for (std::size_t i = 0; i < n; ++i) {
+            sys.motion[i].vx += h * sys.gravity.x();
+            sys.motion[i].vy += h * sys.gravity.y();
+        }
+        for (std::size_t k = 0; k < sys.wall.size(); ++k) {
+            BodyMotion& m = sys.motion[sys.wall_body(k)];
+            m.vy += h * m.imy * sys.wall_load[k].y();
+        }
+        apply_impulses(pairs_, std::span<BodyMotion>(sys.motion));
+        apply_impulses(walls_, std::span<BodyMotion>(sys.motion));
+
+        // 4. NLGS
+        rep.solve = nlgs(std::span<BodyMotion>(sys.motion), settings_.nlgs, pairs_, walls_);
+        const auto t3 = clock::now();
+        rep.natural_map_error = settings_.compute_error
+                                    ? natural_map_error(std::span<const BodyMotion>(sys.motion), pairs_, walls_)
+                                    : NAN;
+        rep.natural_map_error_walls = settings_.compute_error
+                                          ? natural_map_error(std::span<const BodyMotion>(sys.motion), walls_)
+                                          : NAN;
+        for (const auto& r : pairs_.rows) rep.active_contacts += r.R[0] > 0.0;
+        for (const auto& r : walls_.rows) rep.active_contacts += r.R[0] > 0.0;
+
+        // 5. positions
+        for (std::size_t i = 0; i < n; ++i) {
+            const BodyMotion &m = sys.motion[i], &o = old_[i];
+            if (!std::isfinite(m.vx) || !std::isfinite(m.vy) || !std::isfinite(m.w))
+                throw Error("step: the velocity of particle " + std::to_string(i) +
+                            " is not finite: the solver diverged");
+            Pose& p = sys.pose[i];
+            p.x.x() = sys.box.wrap(p.x.x() + h * (th * m.vx + (1.0 - th) * o.vx));
+            p.x.y() += h * (th * m.vy + (1.0 - th) * o.vy);
+            p.theta += h * (th * m.w + (1.0 - th) * o.w);
+        }
+        for (std::size_t k = 0; k < sys.wall.size(); ++k) {
+            const std::uint32_t b = sys.wall_body(k);
+            const BodyMotion &m = sys.motion[b], &o = old_[b];
+            if (!std::isfinite(m.vy)) throw Error("step: the velocity of wall " + std::to_string(k) + " is not finite");
+            sys.wall[k].y += h * (th * m.vy + (1.0 - th) * o.vy);
+            sys.wall[k].shift += h * (th * m.vx + (1.0 - th) * o.vx);
+        }
+        const auto t4 = clock::now();
+        rep.seconds_detect = seconds(t0, t1);
+        rep.seconds_build = seconds(t1, t2);
+        rep.seconds_solve = seconds(t2, t3);
+        rep.seconds_integrate = seconds(t3, t4);
+        return rep;
+    }
+
+    /// Particle–particle contacts of the last step.
+    [[nodiscard]] const ContactGroup<PairLaw>& pair_contacts() const { return pairs_; }
+    /// Particle–wall contacts of the last step.
+    [[nodiscard]] const ContactGroup<WallLaw>& wall_contacts() const { return walls_; }
+    /// The settings in use.
+    [[nodiscard]] const StepSettings& settings() const { return settings_; }
+
+private:
+    PairLaw pair_law_;
+    WallLaw wall_law_;
+    StepSettings settings_;
+    CellGrid grid_;
+    std::vector<BodyMotion> old_;
+    std::vector<Pose> predicted_;
+    std::vector<Vec2> centre_;
+    std::vector<double> bound_;
+    std::vector<ContactFrame> frames_, wall_frames_;
+    ContactGroup<PairLaw> pairs_, previous_pairs_;
+    ContactGroup<WallLaw> walls_, previous_walls_;
+};
+
+}  // namespace gouge

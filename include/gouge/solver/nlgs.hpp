@@ -1,0 +1,193 @@
+#pragma once
+// Nonlinear Gauss–Seidel over contact groups (Jean 1999; Radjai & Richefeu,
+// Mech. Mater. 41, 715, 2009). Each contact in turn: its free local velocity
+// b = U − W R from the current body velocities, the law's exact local solve,
+// and the change of its impulse pushed into the two bodies' velocities: O(1)
+// per contact, no global matrix. Sweeps alternate forward and backward
+// (symmetric Gauss–Seidel: deterministic, and it damps the directional bias
+// of a one-way sweep).
+//
+// Convergence (physics.md §4a, after LMGC90's "Quad" and "Maxm" norms): over
+// one iteration, ΔU_α is the change of contact α's local velocity and WR_α
+// = U_α − b_α the velocity its impulse produces;
+//   quad = sqrt(Σ|ΔU|² / Σ|WR|²),  maxm = max|ΔU| / sqrt(Σ|WR|² / n).
+// The NLGS stops when quad < tol and maxm < 16 tol, or at the iteration cap.
+#include <algorithm>
+#include <cmath>
+#include <type_traits>
+#include <cstddef>
+#include <span>
+
+#include "gouge/solver/contact_group.hpp"
+
+namespace gouge {
+
+/// Settings of the NLGS.
+struct NlgsSettings {
+    double tolerance = 1.666e-4;  ///< on the quad norm (maxm: 16 × tolerance)
+    int max_iterations = 1000;    ///< iteration cap
+    int min_iterations = 2;       ///< the first iteration's ΔU is not a convergence measure
+};
+
+/// Outcome of one NLGS solve.
+struct NlgsResult {
+    int iterations = 0;       ///< sweeps made
+    bool converged = false;   ///< tolerance reached before the cap
+    double quad = 0.0;        ///< last quad norm
+    double maxm = 0.0;        ///< last maxm norm
+    std::size_t updates = 0;  ///< local solves made (contacts × iterations)
+};
+
+namespace detail {
+
+/// Running sums of one iteration's convergence norms.
+struct NormSums {
+    double dU2 = 0.0, WR2 = 0.0, max_dU2 = 0.0;
+    std::size_t count = 0;
+};
+
+/// Local velocity (ũ_n, u_t[, w]) of row r from the current body velocities.
+template <int D>
+inline LocalVector<D> current_local_velocity(const ContactRow<D>& r, const BodyMotion& a, const BodyMotion& b) {
+    const double dvx = a.vx - b.vx, dvy = a.vy - b.vy;
+    LocalVector<D> U;
+    U[0] = r.nx * dvx + r.ny * dvy + r.cni * a.w - r.cnj * b.w + r.bias;
+    U[1] = -r.ny * dvx + r.nx * dvy + r.cti * a.w - r.ctj * b.w;
+    if constexpr (D == 3) U[2] = a.w - b.w;
+    return U;
+}
+
+/// Adds the local impulse dR of row r to its bodies' velocities.
+template <int D>
+inline void apply_impulse(const ContactRow<D>& r, const std::type_identity_t<LocalVector<D>>& dR, BodyMotion& a, BodyMotion& b) {
+    const double px = r.nx * dR[0] - r.ny * dR[1];
+    const double py = r.ny * dR[0] + r.nx * dR[1];
+    double ti = r.cni * dR[0] + r.cti * dR[1];
+    double tj = r.cnj * dR[0] + r.ctj * dR[1];
+    if constexpr (D == 3) {
+        ti += dR[2];
+        tj += dR[2];
+    }
+    a.vx += a.imx * px;
+    a.vy += a.imy * py;
+    a.w += a.iI * ti;
+    b.vx -= b.imx * px;
+    b.vy -= b.imy * py;
+    b.w -= b.iI * tj;
+}
+
+/// The local problem of row r at the current velocities.
+template <int D>
+inline LocalProblem<D> local_problem(const ContactRow<D>& r, const BodyMotion& a, const BodyMotion& b) {
+    LocalProblem<D> p;
+    p.W = r.W;
+    p.mu = r.mu;
+    p.roll_limit = r.roll;
+    const LocalVector<D> U = current_local_velocity(r, a, b);
+    for (int q = 0; q < D; ++q) {
+        double s = U[q];
+        for (int c = 0; c < D; ++c) s -= r.W[q * D + c] * r.R[c];
+        p.b[q] = s;
+    }
+    return p;
+}
+
+/// One Gauss–Seidel sweep over a group, forward or backward.
+template <ContactLaw L>
+inline void sweep(ContactGroup<L>& g, std::span<BodyMotion> motion, bool forward, NormSums& sums) {
+    constexpr int D = L::dofs;
+    const std::size_t n = g.rows.size();
+    for (std::size_t k = 0; k < n; ++k) {
+        ContactRow<D>& r = g.rows[forward ? k : n - 1 - k];
+        BodyMotion& a = motion[r.i];
+        BodyMotion& b = motion[r.j];
+        const LocalProblem<D> p = local_problem(r, a, b);
+        const LocalVector<D> R = L::solve(p);
+        LocalVector<D> dR;
+        double dU2 = 0.0, WR2 = 0.0;
+        for (int q = 0; q < D; ++q) dR[q] = R[q] - r.R[q];
+        for (int q = 0; q < D; ++q) {
+            double wr = 0.0;
+            for (int c = 0; c < D; ++c) wr += r.W[q * D + c] * R[c];
+            const double u = p.b[q] + wr;
+            dU2 += (u - r.U[q]) * (u - r.U[q]);
+            WR2 += wr * wr;
+            r.U[q] = u;
+        }
+        r.R = R;
+        apply_impulse(r, dR, a, b);
+        sums.dU2 += dU2;
+        sums.WR2 += WR2;
+        sums.max_dU2 = std::max(sums.max_dU2, dU2);
+    }
+    sums.count += n;
+}
+
+/// Backward sweeps over the groups, last group first.
+template <class G, class... Gs>
+inline void sweep_backward(std::span<BodyMotion> motion, NormSums& sums, G& g, Gs&... rest) {
+    if constexpr (sizeof...(Gs) > 0) sweep_backward(motion, sums, rest...);
+    sweep(g, motion, false, sums);
+}
+
+}  // namespace detail
+
+/// Applies every contact's current impulse to the body velocities (warm start).
+template <ContactLaw L>
+void apply_impulses(const ContactGroup<L>& g, std::span<BodyMotion> motion) {
+    for (const auto& r : g.rows) detail::apply_impulse(r, r.R, motion[r.i], motion[r.j]);
+}
+
+/// NLGS over all the given groups until converged or capped.
+template <ContactLaw... L>
+NlgsResult nlgs(std::span<BodyMotion> motion, const NlgsSettings& s, ContactGroup<L>&... groups) {
+    NlgsResult res;
+    const std::size_t contacts = (groups.size() + ... + std::size_t{0});
+    if (contacts == 0) {
+        res.converged = true;
+        return res;
+    }
+    for (int it = 0; it < s.max_iterations; ++it) {
+        detail::NormSums sums;
+        const bool forward = (it % 2) == 0;
+        if (forward) {
+            (detail::sweep(groups, motion, true, sums), ...);
+        } else {  // a true backward sweep: the groups in reverse order too
+            detail::sweep_backward(motion, sums, groups...);
+        }
+        res.iterations = it + 1;
+        res.updates += contacts;
+        if (sums.WR2 > 0.0) {
+            res.quad = std::sqrt(sums.dU2 / sums.WR2);
+            res.maxm = std::sqrt(sums.max_dU2 / (sums.WR2 / static_cast<double>(sums.count)));
+        } else {  // no impulse anywhere: converged iff nothing changed
+            res.quad = res.maxm = sums.dU2 > 0.0 ? INFINITY : 0.0;
+        }
+        if (res.iterations >= s.min_iterations && res.quad < s.tolerance && res.maxm < 16.0 * s.tolerance) {
+            res.converged = true;
+            break;
+        }
+    }
+    return res;
+}
+
+/// Natural-map error of the global problem at the current velocities and
+/// impulses (physics.md §4b): sqrt(Σ_α |R_α − Π_K(R_α − ρ_α Ũ_α)|²) / |R|,
+/// with ρ_α = 1/W_nn,α so that every term is an impulse; 0 for an exact
+/// solution of every contact's law.
+template <ContactLaw... L>
+double natural_map_error(std::span<const BodyMotion> motion, const ContactGroup<L>&... groups) {
+    double err2 = 0.0, norm2 = 0.0;
+    auto add = [&](const auto& g) {
+        using Law = typename std::remove_cvref_t<decltype(g)>::law_type;
+        for (const auto& r : g.rows) {
+            const auto p = detail::local_problem(r, motion[r.i], motion[r.j]);
+            err2 += Law::natural_map_residual(p, r.R, 1.0 / r.W[0]);
+            for (double x : r.R) norm2 += x * x;
+        }
+    };
+    (add(groups), ...);
+    return norm2 > 0.0 ? std::sqrt(err2 / norm2) : std::sqrt(err2);
+}
+
+}  // namespace gouge

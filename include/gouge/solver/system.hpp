@@ -1,0 +1,71 @@
+#pragma once
+// The bodies of a scene: particles of one shape type, then rigid walls.
+// What the NLGS touches every iteration (velocities and inverse masses,
+// BodyMotion) is kept apart from what it never touches (shapes, poses).
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "gouge/collide/wall.hpp"
+#include "gouge/core/error.hpp"
+#include "gouge/core/periodic_box.hpp"
+#include "gouge/shape/concepts.hpp"
+
+namespace gouge {
+
+/// Velocity and inverse mass of one body: the NLGS's working set (48 bytes).
+/// The inverse mass is per direction so that a wall can be driven in x
+/// (imposed velocity, 1/m_x = 0) and free in y (pressure controlled).
+struct BodyMotion {
+    double vx = 0.0, vy = 0.0, w = 0.0;       ///< velocity and angular velocity
+    double imx = 0.0, imy = 0.0, iI = 0.0;    ///< inverse masses (x, y) and inverse inertia
+};
+
+/// Particles of shape S and horizontal walls; body indices are particles
+/// 0..N−1 followed by the walls.
+template <Shape S>
+struct System {
+    PeriodicBox box;                 ///< periodicity in x
+    Vec2 gravity{0.0, 0.0};          ///< acceleration of gravity
+    std::vector<S> shape;            ///< particle shapes
+    std::vector<Pose> pose;          ///< particle poses
+    std::vector<double> mass;        ///< particle masses
+    std::vector<HorizontalWall> wall;  ///< walls, bodies N..N+W−1
+    std::vector<Vec2> wall_load;     ///< external force on each wall
+    std::vector<BodyMotion> motion;  ///< all bodies: particles then walls
+
+    /// Number of particles N.
+    [[nodiscard]] std::size_t particle_count() const { return shape.size(); }
+    /// Body index of wall k.
+    [[nodiscard]] std::uint32_t wall_body(std::size_t k) const {
+        return static_cast<std::uint32_t>(shape.size() + k);
+    }
+    /// Whether body b is a wall.
+    [[nodiscard]] bool is_wall(std::uint32_t b) const { return b >= shape.size(); }
+
+    /// Adds a particle of density rho (before or after walls: walls keep their order).
+    void add_particle(const S& s, const Pose& p, double rho = 1.0, Vec2 v = {0.0, 0.0}, double w = 0.0) {
+        require(rho > 0.0 && std::isfinite(rho), "System: the density must be positive");
+        const double m = rho * s.area();
+        require(m > 0.0, "System: a particle must have a positive area");
+        BodyMotion bm{v.x(), v.y(), w, 1.0 / m, 1.0 / m, 1.0 / (m * s.inertia_per_mass())};
+        motion.insert(motion.begin() + static_cast<std::ptrdiff_t>(shape.size()), bm);
+        shape.push_back(s);
+        pose.push_back(p);
+        mass.push_back(m);
+    }
+
+    /// Adds a wall moving at `velocity`; a finite `mass_y` makes its y motion
+    /// free (loaded by `load`), an infinite one imposes it. Walls never rotate
+    /// and their x velocity is always imposed.
+    void add_wall(const HorizontalWall& w, Vec2 velocity = {0.0, 0.0},
+                  double mass_y = std::numeric_limits<double>::infinity(), Vec2 load = {0.0, 0.0}) {
+        require(mass_y > 0.0, "System: a wall's mass must be positive");
+        wall.push_back(w);
+        wall_load.push_back(load);
+        motion.push_back(BodyMotion{velocity.x(), velocity.y(), 0.0, 0.0, 1.0 / mass_y, 0.0});
+    }
+};
+
+}  // namespace gouge
