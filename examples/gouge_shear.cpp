@@ -101,7 +101,7 @@ int run(const Options& o, Law law) {
                 zb.push_back(c.z.z_backbone);
                 fl.push_back(c.z.floating_fraction);
                 syy.push_back(c.stress.yy);
-                sxy.push_back(0.5 * (c.stress.xy + c.stress.yx));
+                sxy.push_back(c.stress.xy);
                 wsyy.push_back(c.wall_syy);
                 wsxy.push_back(c.wall_sxy);
                 asym.push_back(c.inv.asymmetry);
@@ -171,6 +171,7 @@ int run(const Options& o, Law law) {
     j["thickness"] = cell.thickness();
     j["dt"] = dt;
     j["theta"] = s.theta;
+    j["restore_penetration"] = s.restore_penetration;
     j["shear_rate"] = cell.shear_rate();
     j["target_inertial_number"] = s.inertial_number;
     j["tolerance"] = s.tolerance;
@@ -217,7 +218,7 @@ int run(const Options& o, Law law) {
     row("z without floating", j["coordination_backbone"]);
     row("sigma_yy / sigma_n", nlohmann::json{{"mean", j["sigma_yy"]["mean"].get<double>() / s.pressure},
                                              {"std", j["sigma_yy"]["std"].get<double>() / s.pressure}});
-    row("sigma_xy", j["sigma_xy"]);
+    row("sigma_xy (f_x l_y)", j["sigma_xy"]);
     row("wall shear traction", j["wall_sigma_xy"]);
     row("inertial number", j["inertial_number"]);
     fmt::print("  {:<26} {:>10.1f}\n  {:<26} {:>10.3f}\n  {:<26} {:>10.3g}\n  {:<26} {:>10.3g}\n  {:<26} {:>10}\n",
@@ -265,6 +266,7 @@ int main(int argc, char** argv) {
         .option("seed", seed, "random seed", 0, std::numeric_limits<long long>::max())
         .option("threads", o.threads, "threads (the solver is sequential for now: 1)", 1, 1)
         .option("out", o.out, "output directory")
+        .flag("restore-penetration", c.restore_penetration, "gap term g/h: overlaps are pushed apart")
         .flag("quiet", o.quiet, "no progress lines");
     try {
         if (!cli.parse(argc, argv, std::cout)) return 0;

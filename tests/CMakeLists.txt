@@ -1,1 +1,23 @@
+find_package(Catch2 2.13 REQUIRED)
+include(Catch)
 
+# One test binary (header-only templates cost compile time), its sources
+# mirroring include/gouge.
+add_executable(gouge-tests
+  test_main.cpp
+  law/test_local_solvers.cpp
+  geometry/test_geometry.cpp
+  solver/test_dynamics.cpp
+  analysis/test_analysis.cpp
+  scene/test_shear_cell.cpp
+  static/test_concepts.cpp)
+target_link_libraries(gouge-tests PRIVATE gouge::gouge gouge_project_options Catch2::Catch2)
+catch_discover_tests(gouge-tests)
+
+if(TARGET gouge-shear)
+  add_test(NAME cli.bad_options COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:gouge-shear>)
+  add_test(NAME cli.small_run COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gouge-shear>
+           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/small-run -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/small_run.cmake)
+endif()
+add_test(NAME package.consumer COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_BINARY_DIR}
+         ${CMAKE_CURRENT_SOURCE_DIR}/consumer)

@@ -17,6 +17,7 @@ struct ContactFrame {
     Vec2 lever_j{0.0, 0.0};     ///< r_j = c − x_j (minimum image; zero for walls)
     Vec2 branch{0.0, 0.0};      ///< ℓ: centre of j to centre of i (walls: contact point to centre of i)
     double gap = 0.0;           ///< signed distance, negative when overlapping
+    double rolling_arm = 0.0;   ///< |ℓ| of the rolling friction limit μ_r |ℓ| r_n (walls: to the mirror image)
 };
 
 /// Up to two frames for one pair of shapes (a side–side contact gives two).

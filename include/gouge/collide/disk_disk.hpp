@@ -23,6 +23,7 @@ inline void collide(const Disk& a, const Pose& pa, const Disk& b, const Pose& pb
     f.lever_i = -(a.radius + 0.5 * f.gap) * f.normal;
     f.lever_j = (b.radius + 0.5 * f.gap) * f.normal;
     f.branch = l;
+    f.rolling_arm = d;
     out.push(f);
 }
 

@@ -15,7 +15,9 @@ struct HorizontalWall {
 
 /// The frame of disk a at pa against wall w, when its gap is below `alert`.
 /// The normal points from the wall to the disk; the branch vector is the lever
-/// from the contact point to the disk's centre.
+/// from the contact point to the disk's centre; the rolling arm is the distance
+/// to the disk's mirror image, 2(R + g), the diameter at contact (as in Fig. 1
+/// of the study, where the branch length of a disk on a plane is its diameter).
 inline void collide(const Disk& a, const Pose& pa, const HorizontalWall& w, double alert, FramePair& out) {
     const double gap = w.facing * (pa.x.y() - w.y) - a.radius;
     if (gap >= alert) return;
@@ -25,6 +27,7 @@ inline void collide(const Disk& a, const Pose& pa, const HorizontalWall& w, doub
     f.lever_i = -(a.radius + 0.5 * gap) * f.normal;
     f.lever_j = Vec2(0.0, 0.0);
     f.branch = -f.lever_i;
+    f.rolling_arm = 2.0 * (a.radius + gap);
     out.push(f);
 }
 

@@ -41,9 +41,10 @@ struct ShearCellSettings {
     double density = 1.0;            ///< ρ
     double inertial_number = 1e-3;   ///< target I = γ̇ d √(ρ/σ_n)
     double strain = 2.0;             ///< total shear strain γ
-    double strain_per_step = 1e-4;   ///< Δγ per step (sets h = Δγ / γ̇) when dt is 0
+    double strain_per_step = 2e-4;   ///< Δγ per step (sets h = Δγ / γ̇) when dt is 0
     double dt = 0.0;                 ///< time step; 0: from strain_per_step
     double theta = 0.5;              ///< θ of the Moreau–Jean scheme
+    bool restore_penetration = false;  ///< gap term g/h (pushes overlaps apart) instead of max(g, 0)/h
     double alert = 0.02;             ///< alert distance / d
     double tolerance = 1.666e-4;     ///< NLGS tolerance (quad norm)
     int max_iterations = 2000;       ///< NLGS iteration cap
@@ -116,19 +117,25 @@ public:
         dt_ = s_.dt > 0.0 ? s_.dt : s_.strain_per_step / gamma_rate;
     }
 
+    /// Time step of the compaction, in units of d √(ρ/σ_n).
+    static constexpr double compaction_dt = 0.25;
+
     /// Compacts the packing under σ_n with frictionless particles (and the
-    /// gap term g/h, which removes any overlap) until the thickness changes by
-    /// less than 1e-5 H over 200 steps, or the step cap. The falling wall is
+    /// gap term g/h, which removes any overlap) until the mean thickness over
+    /// 200 steps changes by less than 1e-4 H from one such window to the next,
+    /// or the step cap. The falling wall is
     /// capped at a quarter of a (5× wider) alert distance per step, so that no
     /// contact is missed. `progress(step, thickness)` is called every 200
     /// steps. Returns the steps made.
     int compact(const std::function<void(int, double)>& progress = {}) {
         StepSettings st = step_settings();
         st.restore_penetration = true;
-        st.alert = 5.0 * s_.alert;
+        st.alert = std::max(5.0 * s_.alert, 0.2);  // the wall falls a quarter of it per step
+        st.dt = compaction_dt * std::sqrt(s_.density / s_.pressure);  // independent of the shear's h
+        st.nlgs.tolerance = std::max(s_.tolerance, 1e-3);  // the packing, not its forces, is what counts here
         MoreauJean<S, Coulomb, RoughWall> stepper(Coulomb(0.0), RoughWall{}, st);
         const double v_cap = 0.25 * st.alert / st.dt;
-        double h_before = thickness();
+        double window_sum = 0.0, previous_mean = -1.0;
         int k = 0;
         compacted_ = false;
         for (; k < s_.compaction_max_steps; ++k) {
@@ -136,14 +143,16 @@ public:
             BodyMotion& top = sys_.motion[sys_.wall_body(1)];
             top.vy = std::max(top.vy, -v_cap);  // a falling wall must not outrun the alert distance
             if (progress && k % 200 == 0) progress(k, thickness());
+            window_sum += thickness();
             if (k % 200 == 199) {
-                const double H = thickness();
-                if (std::abs(H - h_before) < 1e-5 * H) {
+                const double mean = window_sum / 200.0;
+                window_sum = 0.0;
+                if (previous_mean > 0.0 && std::abs(mean - previous_mean) < 1e-4 * mean) {
                     compacted_ = true;
                     ++k;
                     break;
                 }
-                h_before = H;
+                previous_mean = mean;
             }
         }
         return k;
@@ -223,6 +232,7 @@ private:
         StepSettings st;
         st.dt = dt_;
         st.theta = s_.theta;
+        st.restore_penetration = s_.restore_penetration;
         st.alert = s_.alert;
         st.nlgs.tolerance = s_.tolerance;
         st.nlgs.max_iterations = s_.max_iterations;

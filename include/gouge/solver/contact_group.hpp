@@ -27,7 +27,6 @@ struct ContactRow {
     double roll = 0.0;            ///< μ_r |ℓ| (D = 3)
     LocalMatrix<D> W{};           ///< Delassus block
     LocalVector<D> R{};           ///< impulses (r_n, r_t[, m])
-    LocalVector<D> U{};           ///< local velocity after this contact's last solve
 };
 
 /// Stable identity of a contact across steps: bodies and feature.
@@ -72,7 +71,7 @@ struct ContactGroup {
         r.ctj = cross(f.lever_j, t);
         r.bias = (restore_penetration ? f.gap : std::max(f.gap, 0.0)) / h;
         r.mu = law.sliding_coefficient();
-        r.roll = law.roll_limit(f.branch.norm());
+        r.roll = law.roll_limit(f.rolling_arm);
         const BodyMotion& a = motion[f.i];
         const BodyMotion& b = motion[f.j];
         // W = G_i M_i⁻¹ G_iᵀ + G_j M_j⁻¹ G_jᵀ, rows of G: (n, r×n), (t, r×t), (0, 0, 1)

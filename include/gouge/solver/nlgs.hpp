@@ -8,8 +8,8 @@
 // of a one-way sweep).
 //
 // Convergence (physics.md §4a, after LMGC90's "Quad" and "Maxm" norms): over
-// one iteration, ΔU_α is the change of contact α's local velocity and WR_α
-// = U_α − b_α the velocity its impulse produces;
+// one iteration, ΔU_α = W_α ΔR_α is the jump of contact α's local velocity
+// caused by its own update, and WR_α = W_α R_α the velocity its impulse produces;
 //   quad = sqrt(Σ|ΔU|² / Σ|WR|²),  maxm = max|ΔU| / sqrt(Σ|WR|² / n).
 // The NLGS stops when quad < tol and maxm < 16 tol, or at the iteration cap.
 #include <algorithm>
@@ -26,7 +26,7 @@ namespace gouge {
 struct NlgsSettings {
     double tolerance = 1.666e-4;  ///< on the quad norm (maxm: 16 × tolerance)
     int max_iterations = 1000;    ///< iteration cap
-    int min_iterations = 2;       ///< the first iteration's ΔU is not a convergence measure
+    int min_iterations = 1;       ///< sweeps made before convergence is tested
 };
 
 /// Outcome of one NLGS solve.
@@ -107,12 +107,13 @@ inline void sweep(ContactGroup<L>& g, std::span<BodyMotion> motion, bool forward
         double dU2 = 0.0, WR2 = 0.0;
         for (int q = 0; q < D; ++q) dR[q] = R[q] - r.R[q];
         for (int q = 0; q < D; ++q) {
-            double wr = 0.0;
-            for (int c = 0; c < D; ++c) wr += r.W[q * D + c] * R[c];
-            const double u = p.b[q] + wr;
-            dU2 += (u - r.U[q]) * (u - r.U[q]);
-            WR2 += wr * wr;
-            r.U[q] = u;
+            double wr = 0.0, wdr = 0.0;
+            for (int c = 0; c < D; ++c) {
+                wr += r.W[q * D + c] * R[c];
+                wdr += r.W[q * D + c] * dR[c];
+            }
+            dU2 += wdr * wdr;  // the jump of U this update caused
+            WR2 += wr * wr;    // the velocity the impulse produces
         }
         r.R = R;
         apply_impulse(r, dR, a, b);

@@ -1,0 +1,6 @@
+# A downstream project that uses the installed gouge package.
+cmake_minimum_required(VERSION 3.25)
+project(gouge_consumer LANGUAGES CXX)
+find_package(gouge 0.1 REQUIRED)
+add_executable(consumer main.cpp)
+target_link_libraries(consumer PRIVATE gouge::gouge)

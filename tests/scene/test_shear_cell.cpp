@@ -1,0 +1,78 @@
+// A small sheared cell: the stress measured from the contacts agrees with the
+// tractions of the walls (time averages over the last half of the strain).
+#include <catch2/catch.hpp>
+
+#include "gouge/analysis/steady_state.hpp"
+#include "gouge/scene/shear_cell.hpp"
+
+using namespace gouge;
+
+namespace {
+
+template <class Law>
+void check_cell(Law law, std::size_t n, double strain, bool restore, double overlap_bound) {
+    ShearCellSettings s;
+    s.particles = n;
+    s.strain = strain;
+    s.seed = 3;
+    s.restore_penetration = restore;
+    ShearCell<Disk, Law> cell(s, law);
+    cell.compact();
+    REQUIRE(cell.compacted());
+    const double nu0 = cell.solid_fraction();
+    CHECK(nu0 > 0.78);
+    CHECK(nu0 < 0.86);
+    cell.start_shear();
+    std::vector<double> g, syy, sxy, wsxy, qp, conv, inum, overlap;
+    while (cell.strain() < strain) {
+        const auto c = cell.step();
+        g.push_back(c.strain);
+        syy.push_back(c.stress.yy);
+        sxy.push_back(c.stress.xy);
+        wsxy.push_back(c.wall_sxy);
+        qp.push_back(c.inv.q_over_p);
+        conv.push_back(c.report.solve.converged);
+        inum.push_back(c.inertial_number);
+        overlap.push_back(c.report.max_overlap);
+    }
+    const double from = 0.5 * strain;
+    const auto m_syy = statistics_from(g, syy, from), m_sxy = statistics_from(g, sxy, from);
+    const auto m_wall = statistics_from(g, wsxy, from), m_qp = statistics_from(g, qp, from);
+    INFO("sigma_yy " << m_syy.mean << " sigma_xy " << m_sxy.mean << " wall " << m_wall.mean << " q/p " << m_qp.mean);
+    CHECK(m_syy.mean == Approx(s.pressure).epsilon(0.02));
+    CHECK(m_sxy.mean == Approx(m_wall.mean).epsilon(0.02));
+    CHECK(m_qp.mean > 0.1);  // a frictional packing resists shear
+    CHECK(m_qp.mean < 0.7);
+    CHECK(statistics_from(g, conv, 0.0).mean > 0.95);  // capped steps end near tolerance (quad < 2 tol)
+    CHECK(statistics_from(g, inum, from).mean < 1.5e-3);
+    CHECK(*std::max_element(overlap.begin(), overlap.end()) < overlap_bound);
+}
+
+}  // namespace
+
+TEST_CASE("Sheared disks (Coulomb): sigma_yy = sigma_n and sigma_xy = wall traction", "[scene][shear]") {
+    check_cell(Coulomb(0.4), 200, 0.3, false, 0.02);
+}
+
+TEST_CASE("Sheared disks (rolling friction): sigma_yy = sigma_n and sigma_xy = wall traction", "[scene][shear]") {
+    // with the gap term max(g, 0)/h overlaps are never pushed apart: the NLGS's
+    // residual lets them drift (0.04 d after this run, docs/method.md)
+    check_cell(RollingFriction(0.4, 0.1), 200, 0.3, false, 0.05);
+}
+
+TEST_CASE("Sheared disks, gap term g/h: the same stresses and overlaps below 0.5 % of d", "[scene][shear]") {
+    check_cell(RollingFriction(0.4, 0.1), 200, 0.3, true, 0.005);
+}
+
+TEST_CASE("Shear cell settings: invalid values are refused with a sentence", "[scene]") {
+    ShearCellSettings s;
+    s.d_min = 2.0;
+    s.d_max = 1.0;
+    CHECK_THROWS_WITH(s.validate(), Catch::Contains("dmin"));
+    s = ShearCellSettings{};
+    s.pressure = -1;
+    CHECK_THROWS_WITH(s.validate(), Catch::Contains("pressure"));
+    s = ShearCellSettings{};
+    s.particles = 1;
+    CHECK_THROWS_AS(s.validate(), Error);
+}

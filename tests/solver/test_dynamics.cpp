@@ -1,0 +1,200 @@
+// Closed-form single-body and few-body checks of the Moreau–Jean/NLGS stepper.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <random>
+
+#include "gouge/law/coulomb.hpp"
+#include "gouge/law/rolling_friction.hpp"
+#include "gouge/law/rough_wall.hpp"
+#include "gouge/solver/moreau_jean.hpp"
+
+using namespace gouge;
+
+namespace {
+
+StepSettings tight(double dt) {
+    StepSettings s;
+    s.dt = dt;
+    s.alert = 0.05;
+    s.nlgs.tolerance = 1e-13;
+    s.nlgs.max_iterations = 200000;
+    return s;
+}
+
+// One disk of radius 0.5 resting on a fixed floor y = 0.
+System<Disk> disk_on_floor(Vec2 gravity) {
+    System<Disk> sys;
+    sys.add_particle(Disk{0.5}, Pose{{0.0, 0.5}, 0.0});
+    sys.add_wall(HorizontalWall{0.0, 1.0, 0.0});
+    sys.gravity = gravity;
+    return sys;
+}
+
+double kinetic_energy(const System<Disk>& s) {
+    double e = 0.0;
+    for (std::size_t i = 0; i < s.particle_count(); ++i) {
+        const auto& m = s.motion[i];
+        e += 0.5 * s.mass[i] * (m.vx * m.vx + m.vy * m.vy) + 0.5 * m.w * m.w / m.iI;
+    }
+    return e;
+}
+
+}  // namespace
+
+TEST_CASE("Disk on an incline with rolling prevented: sticks iff tan(angle) <= mu_s", "[solver][closed-form]") {
+    const double mu = 0.4, g = 9.81, h = 1e-3;
+    for (double ratio : {0.2, 0.6, 0.98, 1.02, 1.5, 3.0}) {
+        const double alpha = std::atan(ratio * mu);
+        auto sys = disk_on_floor({g * std::sin(alpha), -g * std::cos(alpha)});
+        MoreauJean<Disk, Coulomb, RollingFriction> stepper(Coulomb(mu), RollingFriction(mu, 1e6), tight(h));
+        for (int k = 0; k < 50; ++k) stepper.step(sys);
+        const double v50 = sys.motion[0].vx;
+        for (int k = 0; k < 50; ++k) stepper.step(sys);
+        const double a = (sys.motion[0].vx - v50) / (50 * h);
+        INFO("tan(angle)/mu = " << ratio);
+        CHECK(std::abs(sys.motion[0].w) < 1e-9);  // rolling prevented
+        CHECK(std::abs(sys.motion[0].vy) < 1e-12);
+        if (ratio <= 1.0) {
+            CHECK(std::abs(sys.motion[0].vx) < 1e-12);
+        } else {
+            const double expected = g * (std::sin(alpha) - mu * std::cos(alpha));
+            CHECK(a == Approx(expected).epsilon(1e-6));
+        }
+    }
+}
+
+TEST_CASE("Disk pushed on a plane: no rolling while T < 2 mu_r N, predicted acceleration beyond", "[solver][closed-form]") {
+    const double mu_r = 0.1, N = 2.0, h = 1e-3;
+    const double m = Disk{0.5}.area();  // density 1
+    for (double ratio : {0.5, 0.95, 1.05, 2.0, 4.0}) {
+        const double T = ratio * 2.0 * mu_r * N;
+        auto sys = disk_on_floor({T / m, -N / m});
+        // sliding prevented (mu_s = 10); the rolling arm of a wall contact is the diameter
+        MoreauJean<Disk, Coulomb, RollingFriction> stepper(Coulomb(0.4), RollingFriction(10.0, mu_r), tight(h));
+        for (int k = 0; k < 50; ++k) stepper.step(sys);
+        const double v50 = sys.motion[0].vx;
+        for (int k = 0; k < 50; ++k) stepper.step(sys);
+        const double a = (sys.motion[0].vx - v50) / (50 * h);
+        INFO("T / (2 mu_r N) = " << ratio);
+        CHECK(std::abs(sys.motion[0].vy) < 1e-12);
+        if (ratio < 1.0) {
+            CHECK(std::abs(sys.motion[0].vx) < 1e-12);
+            CHECK(std::abs(sys.motion[0].w) < 1e-12);
+        } else {
+            // m a = T − F, I a / R = F R − M, M = mu_r (2R) N  =>  a = (T − 2 mu_r N) / (m + I/R²)
+            const double expected = (T - 2.0 * mu_r * N) / (1.5 * m);
+            CHECK(a == Approx(expected).epsilon(1e-6));
+            CHECK(sys.motion[0].w == Approx(-sys.motion[0].vx / 0.5).epsilon(1e-9));  // rolls, no slip
+            const auto& c = stepper.wall_contacts().rows.at(0);
+            CHECK(std::abs(c.R[2]) / h == Approx(2.0 * 0.5 * mu_r * N).epsilon(1e-9));  // |m| = M_max
+        }
+    }
+}
+
+TEST_CASE("Vertical stack of disks under gravity: contact forces equal the weight above", "[solver][closed-form]") {
+    const double g = 1.0, h = 1e-2;
+    const std::vector<double> radius{0.7, 0.4, 0.55, 0.3, 0.65, 0.5, 0.45, 0.6};
+    System<Disk> sys;
+    double y = 0.0;
+    for (double r : radius) {
+        sys.add_particle(Disk{r}, Pose{{0.0, y + r}, 0.0});
+        y += 2 * r;
+    }
+    sys.add_wall(HorizontalWall{0.0, 1.0, 0.0});
+    sys.gravity = {0.0, -g};
+    MoreauJean<Disk, Coulomb, RoughWall> stepper(Coulomb(0.4), RoughWall{}, tight(h));
+    for (int k = 0; k < 5; ++k) {
+        const auto rep = stepper.step(sys);
+        REQUIRE(rep.solve.converged);
+    }
+    const auto& pairs = stepper.pair_contacts();
+    REQUIRE(pairs.size() == radius.size() - 1);
+    for (const auto& r : pairs.rows) {
+        const std::uint32_t upper = std::max(r.i, r.j);
+        double above = 0.0;
+        for (std::size_t k = upper; k < radius.size(); ++k) above += sys.mass[k] * g;
+        CHECK(r.R[0] / h == Approx(above).epsilon(1e-8));
+        CHECK(std::abs(r.R[1]) < 1e-12);
+    }
+    double total = 0.0;
+    for (double m : sys.mass) total += m * g;
+    CHECK(stepper.wall_contacts().rows.at(0).R[0] / h == Approx(total).epsilon(1e-8));
+}
+
+TEST_CASE("Periodic boundary: a pair straddling x = L collides as an interior pair", "[solver][periodic]") {
+    auto make = [](double shift) {
+        System<Disk> sys;
+        sys.box = PeriodicBox{10.0};
+        sys.add_particle(Disk{0.5}, Pose{{sys.box.wrap(9.7 + shift), 1.0}, 0.0}, 1.0, {0.4, 0.05}, 0.3);
+        sys.add_particle(Disk{0.3}, Pose{{sys.box.wrap(0.52 + shift), 1.2}, 0.0}, 1.0, {-0.3, 0.0}, -0.1);
+        return sys;
+    };
+    auto a = make(0.0), b = make(5.0);  // a straddles x = L, b is the same pair inside
+    StepSettings st = tight(0.01);
+    st.alert = 0.1;
+    MoreauJean<Disk, RollingFriction, RoughWall> sa(RollingFriction(0.4, 0.05), RoughWall{}, st);
+    MoreauJean<Disk, RollingFriction, RoughWall> sb(RollingFriction(0.4, 0.05), RoughWall{}, st);
+    std::size_t contact_steps = 0;
+    for (int k = 0; k < 60; ++k) {
+        const auto ra = sa.step(a);
+        const auto rb = sb.step(b);
+        REQUIRE(ra.pair_contacts == rb.pair_contacts);
+        contact_steps += ra.active_contacts;
+    }
+    CHECK(contact_steps > 0);  // they did collide
+    for (std::size_t i = 0; i < 2; ++i) {
+        CHECK(a.motion[i].vx == Approx(b.motion[i].vx).margin(1e-12));
+        CHECK(a.motion[i].vy == Approx(b.motion[i].vy).margin(1e-12));
+        CHECK(a.motion[i].w == Approx(b.motion[i].w).margin(1e-12));
+        const Vec2 d = a.box.minimum_image(a.pose[i].x - Vec2(b.pose[i].x.x() - 5.0, b.pose[i].x.y()));
+        CHECK(d.norm() < 1e-12);
+    }
+}
+
+TEST_CASE("Momentum is kept and no energy is gained in a periodic box without walls", "[solver][conservation]") {
+    for (int law = 0; law < 2; ++law) {
+        System<Disk> sys;
+        sys.box = PeriodicBox{12.0};
+        std::mt19937_64 rng(42);
+        std::uniform_real_distribution<double> u(-1.0, 1.0);
+        int placed = 0;
+        for (int k = 0; k < 4000 && placed < 60; ++k) {
+            const Vec2 c(6.0 + 6.0 * u(rng), 6.0 + 6.0 * u(rng));
+            const double r = 0.3 + 0.2 * std::abs(u(rng));
+            bool free = true;
+            for (std::size_t i = 0; i < sys.particle_count(); ++i)
+                free &= sys.box.minimum_image(c - sys.pose[i].x).norm() > r + sys.shape[i].radius + 0.01;
+            if (!free) continue;
+            sys.add_particle(Disk{r}, Pose{c, 0.0}, 1.0, {u(rng), u(rng)}, 2.0 * u(rng));
+            ++placed;
+        }
+        auto momentum = [&] {
+            Vec2 p(0, 0);
+            for (std::size_t i = 0; i < sys.particle_count(); ++i)
+                p += sys.mass[i] * Vec2(sys.motion[i].vx, sys.motion[i].vy);
+            return p;
+        };
+        double scale = 0.0;
+        for (std::size_t i = 0; i < sys.particle_count(); ++i)
+            scale += sys.mass[i] * std::hypot(sys.motion[i].vx, sys.motion[i].vy);
+        const Vec2 p0 = momentum();
+        double e = kinetic_energy(sys);
+        const double e0 = e;
+        StepSettings st = tight(0.005);
+        st.nlgs.tolerance = 1e-12;
+        MoreauJean<Disk, Coulomb, RoughWall> coulomb(Coulomb(0.4), RoughWall{}, st);
+        MoreauJean<Disk, RollingFriction, RoughWall> rolling(RollingFriction(0.4, 0.1), RoughWall{}, st);
+        std::size_t collisions = 0;
+        for (int k = 0; k < 400; ++k) {
+            const auto rep = law == 0 ? coulomb.step(sys) : rolling.step(sys);
+            collisions += rep.active_contacts;
+            const double e1 = kinetic_energy(sys);
+            INFO("law " << law << " step " << k);
+            REQUIRE(e1 <= e * (1.0 + 1e-9));
+            e = e1;
+        }
+        CHECK(collisions > 50);
+        CHECK(e < 0.9 * e0);  // inelastic collisions dissipate
+        CHECK((momentum() - p0).norm() < 1e-10 * scale);
+    }
+}
