@@ -7,6 +7,7 @@ add_executable(gouge-tests
   test_main.cpp
   law/test_local_solvers.cpp
   geometry/test_geometry.cpp
+  geometry/test_polygon.cpp
   solver/test_dynamics.cpp
   analysis/test_analysis.cpp
   scene/test_shear_cell.cpp

@@ -46,11 +46,30 @@ struct RollingFriction {
         {false, Mode::negative, Mode::negative},
     }};
 
-    /// Exact solution of the 3×3 local problem.
+    /// Exact solution of the 3×3 local problem. The two commonest cases, open
+    /// and (stick, lock), have closed forms (the latter by the adjugate of W);
+    /// the others go through solve_by_cases.
     [[nodiscard]] static LocalVector<3> solve(const LocalProblem<3>& p, LocalCase* which = nullptr) {
         if (p.b[0] >= 0.0) {  // open: the common case of a separating contact, no solve
             if (which) *which = cases[0];
             return {0.0, 0.0, 0.0};
+        }
+        const auto& W = p.W;
+        const double a = W[0], b = W[1], c = W[2], d = W[4], e = W[5], f = W[8];
+        // adjugate of the symmetric [[a b c] [b d e] [c e f]]
+        const double A = d * f - e * e, B = c * e - b * f, C = b * e - c * d;
+        const double D = a * f - c * c, E = b * c - a * e, F = a * d - b * b;
+        const double det = a * A + b * B + c * C;
+        if (det > 0.0) {
+            const double bn = p.b[0], bt = p.b[1], bw = p.b[2];
+            const double rn = -(A * bn + B * bt + C * bw) / det;
+            const double rt = -(B * bn + D * bt + E * bw) / det;
+            const double m = -(C * bn + E * bt + F * bw) / det;
+            const double eps = local_case_tolerance * std::max(-bn / a, rn);
+            if (rn >= -eps && std::abs(rt) <= p.mu * rn + eps && std::abs(m) <= p.roll_limit * rn + eps) {
+                if (which) *which = cases[1];
+                return {rn, rt, m};
+            }
         }
         return solve_by_cases(p, cases, which);
     }

@@ -1,0 +1,67 @@
+#pragma once
+// The regular polygon shape policy (physics.md §1): N sides, circumradius R
+// (the size distributions draw the circumscribed diameter d = 2R), vertices
+// at angles θ + 2πk/N. Area (N/2) R² sin(2π/N), I = (m R²/6)(1 + 2 cos²(π/N)).
+#include <cmath>
+#include <numbers>
+
+#include "gouge/core/error.hpp"
+#include "gouge/core/types.hpp"
+#include "gouge/shape/concepts.hpp"
+
+namespace gouge {
+
+/// A regular polygon with N sides and circumradius R, centred on its body's position.
+template <int N>
+struct RegularPolygon {
+    static_assert(N >= 3, "gouge::RegularPolygon: a polygon has at least 3 sides");
+    static constexpr int sides = N;  ///< number of sides
+    double radius = 0.5;             ///< circumradius R
+
+    /// Area (N/2) R² sin(2π/N).
+    [[nodiscard]] double area() const { return 0.5 * N * radius * radius * std::sin(2.0 * std::numbers::pi / N); }
+    /// I/m = (R²/6)(1 + 2 cos²(π/N)).
+    [[nodiscard]] double inertia_per_mass() const {
+        const double c = std::cos(std::numbers::pi / N);
+        return radius * radius * (1.0 + 2.0 * c * c) / 6.0;
+    }
+    /// The circumscribed circle.
+    [[nodiscard]] double bounding_radius() const { return radius; }
+    /// Distance from the centre to a side, R cos(π/N).
+    [[nodiscard]] double apothem() const { return radius * std::cos(std::numbers::pi / N); }
+    /// Length of a side, 2 R sin(π/N).
+    [[nodiscard]] double side_length() const { return 2.0 * radius * std::sin(std::numbers::pi / N); }
+    /// Perimeter 2 N R sin(π/N).
+    [[nodiscard]] double perimeter() const { return N * side_length(); }
+    /// Vertex k (taken modulo N) at pose p.
+    [[nodiscard]] Vec2 vertex(const Pose& p, int k) const {
+        const double a = p.theta + 2.0 * std::numbers::pi * k / N;
+        return p.x + radius * Vec2(std::cos(a), std::sin(a));
+    }
+    /// Outward unit normal of side k (from vertex k to vertex k + 1).
+    [[nodiscard]] static Vec2 side_normal(const Pose& p, int k) {
+        const double a = p.theta + std::numbers::pi * (2 * k + 1) / N;
+        return {std::cos(a), std::sin(a)};
+    }
+    /// Index of the vertex furthest along direction u (the support vertex).
+    [[nodiscard]] static int support(const Pose& p, const Vec2& u) {
+        const double a = std::atan2(u.y(), u.x()) - p.theta;
+        const int k = static_cast<int>(std::lround(a * N / (2.0 * std::numbers::pi)));
+        return ((k % N) + N) % N;
+    }
+    /// Index of the side whose outward normal is nearest to direction u.
+    [[nodiscard]] static int side_facing(const Pose& p, const Vec2& u) {
+        const double a = std::atan2(u.y(), u.x()) - p.theta - std::numbers::pi / N;
+        const int k = static_cast<int>(std::lround(a * N / (2.0 * std::numbers::pi)));
+        return ((k % N) + N) % N;
+    }
+    /// The polygon of circumscribed diameter d.
+    static RegularPolygon from_diameter(double d) {
+        require(d > 0.0, "gouge::RegularPolygon: the diameter must be positive");
+        return RegularPolygon{0.5 * d};
+    }
+};
+
+static_assert(Shape<RegularPolygon<3>> && Shape<RegularPolygon<60>>);
+
+}  // namespace gouge

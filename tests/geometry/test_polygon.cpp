@@ -1,0 +1,187 @@
+// The polygon narrow phase against Boost.Geometry as an independent oracle:
+// overlap verdicts, gaps of separated pairs, contact points on both
+// boundaries, areas; and the limit of many sides.
+#include <boost/geometry.hpp>
+#include <boost/geometry/geometries/linestring.hpp>
+#include <boost/geometry/geometries/point_xy.hpp>
+#include <boost/geometry/geometries/polygon.hpp>
+#include <catch2/catch.hpp>
+#include <numbers>
+#include <random>
+
+#include "gouge/collide/disk_disk.hpp"
+#include "gouge/collide/polygon_polygon.hpp"
+
+namespace bg = boost::geometry;
+using namespace gouge;
+using BPoint = bg::model::d2::point_xy<double>;
+using BPolygon = bg::model::polygon<BPoint, false>;  // counter-clockwise
+using BLine = bg::model::linestring<BPoint>;
+
+namespace {
+
+template <int N>
+BPolygon to_boost(const RegularPolygon<N>& s, const Pose& p) {
+    BPolygon poly;
+    for (int k = 0; k <= N; ++k) {
+        const Vec2 v = s.vertex(p, k % N);
+        bg::append(poly.outer(), BPoint(v.x(), v.y()));
+    }
+    return poly;
+}
+
+template <int N>
+BLine boundary(const RegularPolygon<N>& s, const Pose& p) {
+    BLine l;
+    for (int k = 0; k <= N; ++k) {
+        const Vec2 v = s.vertex(p, k % N);
+        bg::append(l, BPoint(v.x(), v.y()));
+    }
+    return l;
+}
+
+struct Tally {
+    int pairs = 0, overlapping = 0, separated = 0, side_side = 0, beyond = 0;
+};
+
+template <int NA, int NB>
+void check_pairs(std::uint64_t seed, int trials, Tally& tally) {
+    std::mt19937_64 rng(seed);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (int t = 0; t < trials; ++t) {
+        const RegularPolygon<NA> a{0.3 + 0.9 * u(rng)};
+        const RegularPolygon<NB> b{0.3 + 0.9 * u(rng)};
+        Pose pa{{u(rng), u(rng)}, 2 * std::numbers::pi * u(rng)};
+        Pose pb;
+        const int kind = t % 4;
+        if (kind == 3) {  // near-parallel faces: side of b facing side 0 of a, small tilt and offset
+            const Vec2 n = detail::PolygonFrame<NA>(a, pa).n[0];
+            const double tilt = (u(rng) - 0.5) * 1e-3, gap = (u(rng) - 0.3) * 0.02;
+            const double ang = std::atan2(-n.y(), -n.x()) + tilt;  // b's side normal must point along −n
+            pb.theta = ang - std::numbers::pi / NB;
+            const Vec2 mid = 0.5 * (a.vertex(pa, 0) + a.vertex(pa, 1));
+            const Vec2 along = perp(n) * (u(rng) - 0.5) * a.side_length();
+            pb.x = mid + along + (gap + b.apothem()) * n;
+        } else {
+            const double dir = 2 * std::numbers::pi * u(rng);
+            // distances from deep overlap to just beyond touching, and near-touching (kind 2)
+            double dist = (a.radius + b.radius) * (kind == 2 ? 0.7 + 0.35 * u(rng) : 0.3 + 0.8 * u(rng));
+            pb = Pose{pa.x + dist * Vec2(std::cos(dir), std::sin(dir)), 2 * std::numbers::pi * u(rng)};
+        }
+        FramePair fp;
+        const double alert = 0.1 * (a.radius + b.radius);
+        collide(a, pa, b, pb, alert, fp);
+        const BPolygon A = to_boost(a, pa), B = to_boost(b, pb);
+        const bool boost_overlap = bg::intersects(A, B);
+        const double boost_distance = bg::distance(A, B);
+        INFO("N " << NA << "/" << NB << " trial " << t << " kind " << kind << " distance " << boost_distance);
+        if (boost_distance >= alert * (1 + 1e-9)) {  // beyond the alert distance: no contact
+            CHECK(fp.count == 0);
+            ++tally.beyond;
+            continue;
+        }
+        REQUIRE(fp.count >= 1);
+        double min_gap = INFINITY;
+        for (int k = 0; k < fp.count; ++k) {
+            const auto& f = fp.frame[k];
+            min_gap = std::min(min_gap, f.gap);
+            CHECK(std::abs(f.normal.norm() - 1.0) < 1e-12);
+            // witness points: c + g/2 n on a's boundary (a is body i), c − g/2 n on b's
+            const Vec2 c = pa.x + f.lever_i;
+            CHECK((pb.x + f.lever_j - c).norm() < 1e-12);
+            const Vec2 wi = c + 0.5 * f.gap * f.normal, wj = c - 0.5 * f.gap * f.normal;
+            const double tol = 1e-9 * (a.radius + b.radius);
+            CHECK(bg::distance(BPoint(wi.x(), wi.y()), boundary(a, pa)) < tol);
+            CHECK(bg::distance(BPoint(wj.x(), wj.y()), boundary(b, pb)) < tol);
+        }
+        const bool ours_overlap = min_gap < 0.0;
+        const bool touching = std::abs(min_gap) < 1e-12;
+        if (!touching) CHECK(ours_overlap == boost_overlap);
+        if (!boost_overlap) CHECK(min_gap == Approx(boost_distance).epsilon(1e-9).margin(1e-12));
+        ++tally.pairs;
+        tally.overlapping += boost_overlap;
+        tally.separated += !boost_overlap;
+        tally.side_side += fp.count == 2;
+    }
+}
+
+}  // namespace
+
+TEST_CASE("Polygon narrow phase agrees with Boost.Geometry", "[collide][polygon]") {
+    Tally t;
+    check_pairs<3, 3>(1, 2000, t);
+    check_pairs<3, 4>(2, 2000, t);
+    check_pairs<4, 4>(3, 2000, t);
+    check_pairs<5, 8>(4, 2000, t);
+    check_pairs<6, 6>(5, 2000, t);
+    check_pairs<8, 8>(6, 2000, t);
+    check_pairs<3, 20>(7, 2000, t);
+    check_pairs<12, 60>(8, 1000, t);
+    check_pairs<60, 60>(9, 1000, t);
+    CHECK(t.overlapping > 1000);
+    CHECK(t.separated > 1000);
+    CHECK(t.side_side > 1000);
+    CHECK(t.beyond > 1000);
+    WARN("pairs " << t.pairs << ": overlapping " << t.overlapping << ", separated " << t.separated << ", side-side "
+                  << t.side_side << ", beyond alert " << t.beyond);
+}
+
+TEST_CASE("Polygon areas agree with Boost.Geometry; inertia closed forms", "[shape][polygon]") {
+    const Pose p{{0.3, -0.2}, 0.7};
+    auto check = [&](auto shape) {
+        CHECK(shape.area() == Approx(bg::area(to_boost(shape, p))).epsilon(1e-12));
+    };
+    check(RegularPolygon<3>{0.8});
+    check(RegularPolygon<4>{1.1});
+    check(RegularPolygon<7>{0.5});
+    check(RegularPolygon<60>{0.9});
+    CHECK(RegularPolygon<4>{1.0}.inertia_per_mass() == Approx(1.0 / 3.0));  // square, R = 1: side² / 6
+    CHECK(RegularPolygon<4>{1.0}.area() == Approx(2.0));
+}
+
+TEST_CASE("Regular polygons with many sides approach the disk", "[shape][polygon]") {
+    const RegularPolygon<60> big{0.5};
+    const Disk disk{0.5};
+    const double deviation = 1.0 - std::cos(std::numbers::pi / 60);  // (R − apothem)/R
+    CHECK(big.area() == Approx(disk.area()).epsilon(2 * deviation));
+    CHECK(big.inertia_per_mass() == Approx(disk.inertia_per_mass()).epsilon(4 * deviation));
+    std::mt19937_64 rng(2);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (int t = 0; t < 500; ++t) {
+        const RegularPolygon<60> a{0.3 + 0.5 * u(rng)}, b{0.3 + 0.5 * u(rng)};
+        const double dir = 2 * std::numbers::pi * u(rng);
+        const double dist = (a.radius + b.radius) * (0.97 + 0.05 * u(rng));
+        const Pose pa{{0, 0}, 2 * std::numbers::pi * u(rng)};
+        const Pose pb{dist * Vec2(std::cos(dir), std::sin(dir)), 2 * std::numbers::pi * u(rng)};
+        FramePair fp, fd;
+        collide(a, pa, b, pb, 1.0, fp);
+        collide(Disk{a.radius}, pa, Disk{b.radius}, pb, 1.0, fd);
+        REQUIRE(fp.count >= 1);
+        REQUIRE(fd.count == 1);
+        double gap = INFINITY;
+        Vec2 n(0, 0);
+        for (int k = 0; k < fp.count; ++k) {
+            gap = std::min(gap, fp.frame[k].gap);
+            n += fp.frame[k].normal;
+        }
+        n.normalize();
+        const double scale = (a.radius + b.radius) * deviation;
+        CHECK(gap >= fd.frame[0].gap - 1e-12);  // inscribed in the disks
+        CHECK(gap <= fd.frame[0].gap + 1.01 * scale);
+        CHECK(n.dot(fd.frame[0].normal) > std::cos(2.0 * std::numbers::pi / 60));
+    }
+}
+
+TEST_CASE("Polygon against a wall: one vertex or a resting side's two", "[collide][polygon]") {
+    FramePair fp;
+    const RegularPolygon<4> sq{std::sqrt(0.5)};  // unit square
+    collide(sq, Pose{{0.0, 0.5}, std::numbers::pi / 4}, HorizontalWall{0.0, 1.0, 0.0}, 0.02, fp);
+    REQUIRE(fp.count == 2);
+    CHECK(fp.frame[0].gap == Approx(0.0).margin(1e-12));
+    CHECK(fp.frame[1].gap == Approx(0.0).margin(1e-12));
+    CHECK(std::abs(fp.frame[0].lever_i.x() - fp.frame[1].lever_i.x()) == Approx(1.0));
+    FramePair tilted;
+    collide(sq, Pose{{0.0, 0.72}, 0.0}, HorizontalWall{0.0, 1.0, 0.0}, 0.02, tilted);  // on a corner
+    REQUIRE(tilted.count == 1);
+    CHECK(tilted.frame[0].gap == Approx(0.72 - std::sqrt(0.5)));
+}
