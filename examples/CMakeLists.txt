@@ -3,3 +3,7 @@ find_package(nlohmann_json 3 REQUIRED)  # summary.json: a well-kept, header-only
 add_executable(gouge-shear gouge_shear.cpp)
 target_link_libraries(gouge-shear PRIVATE gouge::gouge gouge_project_options nlohmann_json::nlohmann_json)
 install(TARGETS gouge-shear RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+add_executable(gouge-rolling-work gouge_rolling_work.cpp)
+target_link_libraries(gouge-rolling-work PRIVATE gouge::gouge gouge_project_options)
+install(TARGETS gouge-rolling-work RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -21,6 +21,8 @@ struct Options {
     gouge::ShearCellSettings cell;
     double mu_s = 0.4, mu_r = 0.0;
     int threads = 1;
+    std::string shape = "disk";
+    int sides = 6;
     std::string out = "gouge-shear-out";
     bool quiet = false;
 };
@@ -30,16 +32,25 @@ std::string duration(double s) {
     return fmt::format("{:.0f}m{:02.0f}s", std::floor(s / 60), std::fmod(s, 60));
 }
 
-template <class Law>
+template <class S>
+std::string shape_name() {
+    if constexpr (std::is_same_v<S, gouge::Disk>)
+        return "disks";
+    else
+        return fmt::format("{}-gons", S::sides);
+}
+
+template <class S, class Law>
 int run(const Options& o, Law law) {
     namespace fs = std::filesystem;
     using clock = std::chrono::steady_clock;
     const fs::path dir(o.out);
     fs::create_directories(dir);
-    gouge::ShearCell<gouge::Disk, Law> cell(o.cell, law);
+    gouge::ShearCell<S, Law> cell(o.cell, law);
     const auto& s = cell.settings();
-    fmt::print("gouge-shear {}: {} disks, d in [{}, {}] d (number mean {:.4f} d), L = {:.2f} d, mu_s = {}, mu_r = {}\n",
-               gouge::version_string, s.particles, s.d_min, s.d_max, cell.mean_diameter(), cell.width(), o.mu_s, o.mu_r);
+    fmt::print("gouge-shear {}: {} {}, d in [{}, {}] d (number mean {:.4f} d), L = {:.2f} d, mu_s = {}, mu_r = {}\n",
+               gouge::version_string, s.particles, shape_name<S>(), s.d_min, s.d_max, cell.mean_diameter(), cell.width(),
+               o.mu_s, o.mu_r);
     fmt::print("time step {:.4g}, shear rate {:.4g}, target I = {:.3g}, strain {}, tol {:.4g}, cap {}\n", cell.dt(),
                cell.shear_rate(), s.inertial_number, s.strain, s.tolerance, s.max_iterations);
     const auto t_start = clock::now();
@@ -61,6 +72,7 @@ int run(const Options& o, Law law) {
                           "thickness", "coordination", "coordination_backbone", "floating_fraction", "iterations",
                           "converged", "quad", "maxm", "natural_map_error", "natural_map_error_walls", "contacts", "active_contacts",
                           "max_overlap", "inertial_number"});
+    std::size_t side_side = 0;
     std::vector<double> strain, qp, nu, z, zb, fl, syy, sxy, wsyy, wsxy, asym, angle, inum, err;
     double solve_seconds = 0.0, step_seconds = 0.0, sum_iter = 0.0, sum_contacts = 0.0, max_overlap = 0.0;
     double stage[4] = {0, 0, 0, 0};
@@ -91,6 +103,7 @@ int run(const Options& o, Law law) {
             converged += r.solve.converged;
             sum_iter += r.solve.iterations;
             sum_contacts += static_cast<double>(r.pair_contacts + r.wall_contacts);
+            side_side += r.side_side_pairs;
             max_overlap = std::max(max_overlap, r.max_overlap);
             last = c;
             if (step % sample_every == 0) {
@@ -162,6 +175,9 @@ int run(const Options& o, Law law) {
     j["compaction_steps"] = compaction_steps;
     j["compacted"] = cell.compacted();
     j["particles"] = s.particles;
+    j["shape"] = o.shape;
+    if (o.shape == "polygon") j["sides"] = o.sides;
+    j["side_side_pairs_per_step"] = double(side_side) / steps_d;
     j["mu_s"] = o.mu_s;
     j["mu_r"] = o.mu_r;
     j["d_min"] = s.d_min;
@@ -196,10 +212,14 @@ int run(const Options& o, Law law) {
     const auto floating = gouge::floating_particles(sys.particle_count(), gouge::force_bearing_pairs(pairs), walls);
     std::vector<gouge::NetworkParticle> parts;
     for (std::size_t i = 0; i < sys.particle_count(); ++i)
-        parts.push_back({{}, sys.pose[i].x, sys.shape[i].radius, floating[i] != 0});
+        parts.push_back(gouge::network_particle(sys.shape[i], sys.pose[i], floating[i] != 0));
     std::vector<gouge::NetworkEdge> edges;
     for (std::size_t c = 0; c < pairs.size(); ++c) {
         const auto& r = pairs.rows[c];
+        if (c > 0 && pairs.rows[c - 1].i == r.i && pairs.rows[c - 1].j == r.j) {  // side–side: one resultant
+            edges.back().normal_force += r.R[0] / dt;
+            continue;
+        }
         const gouge::Vec2 a = sys.pose[r.i].x, b = sys.pose[r.j].x;
         const gouge::Vec2 d = sys.box.minimum_image(a - b);
         edges.push_back({a, a - d, b, b + d, r.R[0] / dt});
@@ -237,6 +257,23 @@ int run(const Options& o, Law law) {
     return 0;
 }
 
+// The polygon side counts gouge-shear is built for: a runtime n_s dispatches
+// once, here, to a fully typed simulation.
+#define POLYGON_SIDES 3, 4, 5, 6, 7, 8, 10, 12, 15, 20, 30, 60
+
+bool polygon_sides_supported(int n) {
+    for (int k : {POLYGON_SIDES})
+        if (k == n) return true;
+    return false;
+}
+
+template <int... N>
+int run_polygon(const Options& o, std::integer_sequence<int, N...>) {
+    int rc = 2;
+    ((o.sides == N ? (rc = run<gouge::RegularPolygon<N>>(o, gouge::Coulomb(o.mu_s)), true) : false) || ...);
+    return rc;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -265,6 +302,8 @@ int main(int argc, char** argv) {
         .option("wall-mass", c.wall_mass, "top wall mass (0: rho L d)", 0.0, 1e12)
         .option("seed", seed, "random seed", 0, std::numeric_limits<long long>::max())
         .option("threads", o.threads, "threads (the solver is sequential for now: 1)", 1, 1)
+        .option("shape", o.shape, "particle shape", {"disk", "polygon"})
+        .option("sides", o.sides, "sides of the polygons: 3-8, 10, 12, 15, 20, 30 or 60", 3, 60)
         .option("out", o.out, "output directory")
         .flag("restore-penetration", c.restore_penetration, "gap term g/h: overlaps are pushed apart")
         .flag("quiet", o.quiet, "no progress lines");
@@ -275,6 +314,11 @@ int main(int argc, char** argv) {
         if (c.d_min > c.d_max) throw gouge::UsageError("--dmin (" + fmt::format("{}", c.d_min) +
                                                        ") must not exceed --dmax (" + fmt::format("{}", c.d_max) + ")");
         if (o.out.empty()) throw gouge::UsageError("--out: the output directory must not be empty");
+        if (o.shape == "polygon" && !polygon_sides_supported(o.sides))
+            throw gouge::UsageError(fmt::format("--sides: {} is not supported (3-8, 10, 12, 15, 20, 30 or 60)", o.sides));
+        if (o.shape == "polygon" && o.mu_r > 0.0)
+            throw gouge::UsageError("--mu-r: rolling friction is for disks; polygons resist rolling by their shape");
+        if (cli.given("sides") && o.shape != "polygon") throw gouge::UsageError("--sides needs --shape polygon");
         c.validate();
     } catch (const gouge::UsageError& e) {
         fmt::print(stderr, "gouge-shear: error: {}\n", e.what());
@@ -286,8 +330,9 @@ int main(int argc, char** argv) {
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
     try {
-        if (o.mu_r > 0.0) return run(o, gouge::RollingFriction(o.mu_s, o.mu_r));
-        return run(o, gouge::Coulomb(o.mu_s));
+        if (o.shape == "polygon") return run_polygon(o, std::integer_sequence<int, POLYGON_SIDES>{});
+        if (o.mu_r > 0.0) return run<gouge::Disk>(o, gouge::RollingFriction(o.mu_s, o.mu_r));
+        return run<gouge::Disk>(o, gouge::Coulomb(o.mu_s));
     } catch (const std::exception& e) {
         fmt::print(stderr, "gouge-shear: error: {}\n", e.what());
         return 3;

@@ -19,6 +19,13 @@ if(TARGET gouge-shear)
   add_test(NAME cli.bad_options COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:gouge-shear>)
   add_test(NAME cli.small_run COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gouge-shear>
            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/small-run -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/small_run.cmake)
+  add_test(NAME cli.small_run_polygons COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gouge-shear>
+           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/small-run-polygons "-DARGS=--shape;polygon;--sides;6"
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/small_run.cmake)
+endif()
+if(TARGET gouge-rolling-work)
+  add_test(NAME rolling_work.against_formula COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gouge-rolling-work>
+           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/rolling-work -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/rolling_work.cmake)
 endif()
 add_test(NAME package.consumer COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_BINARY_DIR}
          ${CMAKE_CURRENT_SOURCE_DIR}/consumer)

@@ -1,6 +1,6 @@
 # gouge-shear end to end on a tiny cell: exit 0 and the three outputs parse.
 file(REMOVE_RECURSE ${OUT})
-execute_process(COMMAND ${EXE} --particles 120 --strain 0.05 --out ${OUT} --quiet RESULT_VARIABLE rc)
+execute_process(COMMAND ${EXE} --particles 120 --strain 0.05 --out ${OUT} --quiet ${ARGS} RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "gouge-shear exited with ${rc}")
 endif()

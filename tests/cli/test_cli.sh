@@ -25,5 +25,10 @@ expect_error "strain" --strain 1e
 expect_error "needs a value" --particles
 expect_error "threads" --threads 2
 expect_error "inertial-number" --inertial-number 2
+expect_error "sides: 9 is not supported" --shape polygon --sides 9
+expect_error "sides" --shape polygon --sides 2
+expect_error "needs --shape polygon" --sides 6
+expect_error "rolling friction is for disks" --shape polygon --sides 6 --mu-r 0.1
+expect_error "not one of" --shape ellipse
 "$exe" --help | grep -q -- "--mu-r" || { echo "FAIL: --help lists no --mu-r"; fail=1; }
 exit $fail

@@ -1,12 +1,14 @@
 // Closed-form single-body and few-body checks of the Moreau–Jean/NLGS stepper.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include "gouge/law/coulomb.hpp"
 #include "gouge/law/rolling_friction.hpp"
 #include "gouge/law/rough_wall.hpp"
 #include "gouge/solver/moreau_jean.hpp"
+#include "gouge/shape/regular_polygon.hpp"
 
 using namespace gouge;
 
@@ -197,4 +199,61 @@ TEST_CASE("Momentum is kept and no energy is gained in a periodic box without wa
         CHECK(e < 0.9 * e0);  // inelastic collisions dissipate
         CHECK((momentum() - p0).norm() < 1e-10 * scale);
     }
+}
+
+TEST_CASE("A square resting on a wall: two points, forces sum to the weight, equal shares", "[solver][polygon]") {
+    const RegularPolygon<4> sq{std::sqrt(0.5)};  // unit square, side down at theta = pi/4
+    const double h = 1e-3;
+    auto make = [&] {
+        System<RegularPolygon<4>> sys;
+        sys.add_particle(sq, Pose{{0.3, 0.5}, std::numbers::pi / 4});
+        sys.add_wall(HorizontalWall{0.0, 1.0, 0.0});
+        sys.gravity = {0.0, -9.81};
+        return sys;
+    };
+    SECTION("Coulomb wall: the two normal forces are determinate and equal") {
+        auto sys = make();
+        MoreauJean<RegularPolygon<4>, Coulomb, Coulomb> stepper(Coulomb(0.4), Coulomb(0.4), tight(h));
+        for (int k = 0; k < 20; ++k) REQUIRE(stepper.step(sys).solve.converged);
+        const auto& w = stepper.wall_contacts();
+        REQUIRE(w.size() == 2);
+        CHECK((w.rows[0].R[0] + w.rows[1].R[0]) / h == Approx(sys.mass[0] * 9.81).epsilon(1e-9));
+        CHECK(w.rows[0].R[0] == Approx(w.rows[1].R[0]).epsilon(1e-9));
+        CHECK(std::abs(sys.motion[0].vy) < 1e-12);
+        CHECK(std::abs(sys.motion[0].w) < 1e-12);
+        CHECK(sys.mass[0] == Approx(1.0));
+    }
+    SECTION("rough wall: the couples that lock rolling make the split indeterminate; the sum is the weight") {
+        auto sys = make();
+        MoreauJean<RegularPolygon<4>, Coulomb, RoughWall> stepper(Coulomb(0.4), RoughWall{}, tight(h));
+        for (int k = 0; k < 20; ++k) REQUIRE(stepper.step(sys).solve.converged);
+        const auto& w = stepper.wall_contacts();
+        REQUIRE(w.size() == 2);
+        CHECK((w.rows[0].R[0] + w.rows[1].R[0]) / h == Approx(sys.mass[0] * 9.81).epsilon(1e-9));
+        CHECK(std::abs(sys.motion[0].w) < 1e-12);
+    }
+}
+
+TEST_CASE("Two squares stacked face to face: a side-side pair carries the upper weight", "[solver][polygon]") {
+    System<RegularPolygon<4>> sys;
+    const RegularPolygon<4> sq{std::sqrt(0.5)};
+    sys.add_particle(sq, Pose{{0.0, 0.5}, std::numbers::pi / 4});
+    sys.add_particle(sq, Pose{{0.25, 1.5}, std::numbers::pi / 4});  // offset: a common segment of length 0.75
+    sys.add_wall(HorizontalWall{0.0, 1.0, 0.0});
+    sys.gravity = {0.0, -1.0};
+    const double h = 1e-3;
+    MoreauJean<RegularPolygon<4>, Coulomb, RoughWall> stepper(Coulomb(0.4), RoughWall{}, tight(h));
+    for (int k = 0; k < 20; ++k) REQUIRE(stepper.step(sys).solve.converged);
+    const auto& p = stepper.pair_contacts();
+    REQUIRE(p.size() == 2);
+    CHECK((p.rows[0].R[0] + p.rows[1].R[0]) / h == Approx(sys.mass[1]).epsilon(1e-9));
+    // the resultant acts below the upper square's centre (x = 0.25): moment balance
+    // contact abscissae from the lever cross products: r_j × n = r_x n_y when n = (0, n_y)
+    REQUIRE(std::abs(p.rows[0].nx) < 1e-12);
+    const double x0 = sys.pose[1].x.x() + p.rows[0].cnj / p.rows[0].ny;
+    const double x1 = sys.pose[1].x.x() + p.rows[1].cnj / p.rows[1].ny;
+    const double xr = (p.rows[0].R[0] * x0 + p.rows[1].R[0] * x1) / (p.rows[0].R[0] + p.rows[1].R[0]);
+    CHECK(xr == Approx(0.25).margin(1e-9));
+    CHECK(std::min(x0, x1) == Approx(-0.25).margin(1e-9));  // ends of the common segment [-0.25, 0.5]
+    CHECK(std::max(x0, x1) == Approx(0.5).margin(1e-9));
 }

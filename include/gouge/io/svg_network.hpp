@@ -11,6 +11,8 @@
 #include <fmt/format.h>
 
 #include "gouge/core/types.hpp"
+#include "gouge/shape/disk.hpp"
+#include "gouge/shape/regular_polygon.hpp"
 
 namespace gouge {
 
@@ -28,6 +30,19 @@ struct NetworkParticle {
     double radius = 0.0;
     bool floating = false;
 };
+
+/// How a disk is drawn: a circle.
+inline NetworkParticle network_particle(const Disk& d, const Pose& p, bool floating) {
+    return {{}, p.x, d.radius, floating};
+}
+
+/// How a polygon is drawn: its outline.
+template <int N>
+NetworkParticle network_particle(const RegularPolygon<N>& s, const Pose& p, bool floating) {
+    NetworkParticle q{{}, p.x, s.radius, floating};
+    for (int k = 0; k < N; ++k) q.outline.push_back(s.vertex(p, k));
+    return q;
+}
 
 /// SVG text of the network in the cell [0, L] × [y0, y1].
 inline std::string network_svg(const std::vector<NetworkParticle>& particles, const std::vector<NetworkEdge>& edges,

@@ -21,6 +21,7 @@
 
 #include "gouge/analysis/coordination.hpp"
 #include "gouge/analysis/stress.hpp"
+#include "gouge/collide/polygon_polygon.hpp"
 #include "gouge/law/coulomb.hpp"
 #include "gouge/law/rolling_friction.hpp"
 #include "gouge/law/rough_wall.hpp"

@@ -25,6 +25,7 @@
 
 #include "gouge/broadphase/grid.hpp"
 #include "gouge/collide/disk_disk.hpp"
+#include "gouge/collide/polygon_polygon.hpp"
 #include "gouge/collide/wall.hpp"
 #include "gouge/core/error.hpp"
 #include "gouge/solver/contact_group.hpp"
@@ -92,6 +93,7 @@ public:
         walls_.clear();
         frames_.clear();
         wall_frames_.clear();
+        std::size_t side_side = 0;
         grid_.build(centre_, bound_, sys.box, settings_.alert);
         grid_.for_each_pair([&](std::uint32_t i, std::uint32_t j, const Vec2& d) {
             FramePair fp;
@@ -103,6 +105,7 @@ public:
                 f.j = j;
                 frames_.push_back(f);
             }
+            side_side += fp.count == 2;
         });
         for (std::size_t k = 0; k < sys.wall.size(); ++k) {
             HorizontalWall w = sys.wall[k];
@@ -127,6 +130,7 @@ public:
             walls_.add(f, wall_law_, sys.motion, h, settings_.restore_penetration);
         rep.persistent_contacts = pairs_.warm_start_from(previous_pairs_) + walls_.warm_start_from(previous_walls_);
         rep.pair_contacts = pairs_.size();
+        rep.side_side_pairs = side_side;
         rep.wall_contacts = walls_.size();
         for (double g : pairs_.gap) rep.max_overlap = std::max(rep.max_overlap, -g);
         for (double g : walls_.gap) rep.max_overlap = std::max(rep.max_overlap, -g);
