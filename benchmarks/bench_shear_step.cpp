@@ -1,7 +1,7 @@
 // Shear-cell step benchmark: a compacted disk packing is sheared to a strain
 // of --warmup-strain, then --steps steps are timed. One contact update = one
 // local solve with its velocity exchange. Prints one CSV row per case.
-// Usage: gouge-bench-shear-step [--particles N] [--mu-r X] [--steps K]
+// Usage: gouge-bench-shear-step [--particles N] [--mu-r X] [--shape disk|polygon --sides 3|4|6|8] [--steps K]
 //        [--warmup-strain G] [--commit C] [--machine M] [--header]
 #include <chrono>
 #include <iostream>
@@ -12,16 +12,16 @@
 
 namespace {
 
-template <class Law>
-void run(std::size_t n, double mu_r, Law law, int steps, double warmup, const std::string& commit,
-         const std::string& machine) {
+template <class S, class Law>
+void run(const std::string& shape, std::size_t n, double mu_r, Law law, int steps, double warmup,
+         const std::string& commit, const std::string& machine) {
     gouge::ShearCellSettings s;
     s.particles = n;
-    gouge::ShearCell<gouge::Disk, Law> cell(s, law);
+    gouge::ShearCell<S, Law> cell(s, law);
     cell.compact();
     cell.start_shear();
     while (cell.strain() < warmup) cell.step();
-    double detect = 0, build = 0, solve = 0, integrate = 0, iters = 0, contacts = 0;
+    double detect = 0, build = 0, solve = 0, integrate = 0, iters = 0, contacts = 0, side_side = 0;
     std::size_t updates = 0, converged = 0;
     const auto t0 = std::chrono::steady_clock::now();
     for (int k = 0; k < steps; ++k) {
@@ -33,14 +33,16 @@ void run(std::size_t n, double mu_r, Law law, int steps, double warmup, const st
         integrate += r.seconds_integrate;
         iters += r.solve.iterations;
         contacts += static_cast<double>(r.pair_contacts + r.wall_contacts);
+        side_side += static_cast<double>(r.side_side_pairs);
         updates += r.solve.updates;
         converged += r.solve.converged;
     }
     const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double step_time = detect + build + solve + integrate;
-    fmt::print("{},{},{},{},{},{:.4f},{:.3f},{:.1f},{:.1f},{:.4g},{:.4f},{:.4f},{:.4f},{:.3f}\n", commit, machine, n, mu_r,
-               steps, total, steps / total, contacts / steps, iters / steps, double(updates) / step_time,
-               detect / step_time, build / step_time, solve / step_time, double(converged) / steps);
+    fmt::print("{},{},{},{},{},{},{:.4f},{:.3f},{:.1f},{:.1f},{:.1f},{:.4g},{:.4f},{:.4f},{:.4f},{:.3f}\n", commit, machine,
+               shape, n, mu_r, steps, total, steps / total, contacts / steps, side_side / steps, iters / steps,
+               double(updates) / step_time, detect / step_time, build / step_time, solve / step_time,
+               double(converged) / steps);
     std::fflush(stdout);
 }
 
@@ -49,11 +51,14 @@ void run(std::size_t n, double mu_r, Law law, int steps, double warmup, const st
 int main(int argc, char** argv) {
     long long n = 1000, steps = 100;
     double mu_r = 0.0, warmup = 0.05;
-    std::string commit = "unknown", machine = "unknown";
+    std::string commit = "unknown", machine = "unknown", shape = "disk";
+    int sides = 8;
     bool header = false;
     gouge::CommandLine cli("gouge-bench-shear-step", "Times shear-cell steps of a disk packing.");
     cli.option("particles", n, "number of disks", 2, 100000000)
         .option("mu-r", mu_r, "rolling friction (0: Coulomb law)", 0.0, 10.0)
+        .option("shape", shape, "particle shape", {"disk", "polygon"})
+        .option("sides", sides, "polygon sides (3, 4, 6 or 8)", 3, 8)
         .option("steps", steps, "timed steps", 1, 100000000)
         .option("warmup-strain", warmup, "strain sheared before timing", 0.0, 10.0)
         .option("commit", commit, "commit measured (for the CSV)")
@@ -66,10 +71,23 @@ int main(int argc, char** argv) {
         return 2;
     }
     if (header)
-        fmt::print("commit,machine,particles,mu_r,steps,seconds,steps_per_second,contacts,iterations_per_step,"
-                   "contact_updates_per_second,detect_fraction,build_fraction,solve_fraction,converged_fraction\n");
-    if (mu_r > 0.0)
-        run(static_cast<std::size_t>(n), mu_r, gouge::RollingFriction(0.4, mu_r), int(steps), warmup, commit, machine);
-    else
-        run(static_cast<std::size_t>(n), 0.0, gouge::Coulomb(0.4), int(steps), warmup, commit, machine);
+        fmt::print("commit,machine,shape,particles,mu_r,steps,seconds,steps_per_second,contacts,side_side_pairs,"
+                   "iterations_per_step,contact_updates_per_second,detect_fraction,build_fraction,solve_fraction,"
+                   "converged_fraction\n");
+    const auto N = static_cast<std::size_t>(n);
+    const gouge::Coulomb coulomb(0.4);
+    if (shape == "polygon") {
+        const std::string name = fmt::format("polygon{}", sides);
+        switch (sides) {
+            case 3: run<gouge::RegularPolygon<3>>(name, N, 0.0, coulomb, int(steps), warmup, commit, machine); break;
+            case 4: run<gouge::RegularPolygon<4>>(name, N, 0.0, coulomb, int(steps), warmup, commit, machine); break;
+            case 6: run<gouge::RegularPolygon<6>>(name, N, 0.0, coulomb, int(steps), warmup, commit, machine); break;
+            case 8: run<gouge::RegularPolygon<8>>(name, N, 0.0, coulomb, int(steps), warmup, commit, machine); break;
+            default: fmt::print(stderr, "gouge-bench-shear-step: error: --sides must be 3, 4, 6 or 8\n"); return 2;
+        }
+    } else if (mu_r > 0.0) {
+        run<gouge::Disk>("disk", N, mu_r, gouge::RollingFriction(0.4, mu_r), int(steps), warmup, commit, machine);
+    } else {
+        run<gouge::Disk>("disk", N, 0.0, coulomb, int(steps), warmup, commit, machine);
+    }
 }

@@ -257,3 +257,62 @@ TEST_CASE("Two squares stacked face to face: a side-side pair carries the upper 
     CHECK(std::min(x0, x1) == Approx(-0.25).margin(1e-9));  // ends of the common segment [-0.25, 0.5]
     CHECK(std::max(x0, x1) == Approx(0.5).margin(1e-9));
 }
+
+TEST_CASE("A resting face keeps its two points from step to step (no flicker)", "[solver][polygon]") {
+    for (double tilt : {0.0, 1e-6, 1e-3}) {
+        System<RegularPolygon<6>> sys;
+        const RegularPolygon<6> hex{0.5};
+        const double side_down = -std::numbers::pi / 2 - std::numbers::pi / 6;  // side 0 faces −y
+        sys.add_particle(hex, Pose{{0.0, hex.apothem()}, side_down});
+        sys.add_particle(hex, Pose{{0.2, 3.0 * hex.apothem() + 1e-4}, side_down + tilt});
+        sys.add_wall(HorizontalWall{0.0, 1.0, 0.0});
+        sys.gravity = {0.0, -1.0};
+        StepSettings st = tight(1e-3);
+        st.alert = 0.02;
+        MoreauJean<RegularPolygon<6>, Coulomb, RoughWall> stepper(Coulomb(0.4), RoughWall{}, st);
+        INFO("tilt " << tilt);
+        for (int k = 0; k < 300; ++k) {
+            const auto rep = stepper.step(sys);
+            REQUIRE(rep.pair_contacts == 2);
+            REQUIRE(rep.side_side_pairs == 1);
+        }
+        const auto& p = stepper.pair_contacts();
+        if (tilt < 1e-4)  // (the tilted one is still turning onto its face)
+            CHECK((p.rows[0].R[0] + p.rows[1].R[0]) / 1e-3 == Approx(sys.mass[1]).epsilon(1e-6));
+    }
+}
+
+TEST_CASE("Polygons meeting vertex to vertex and across the periodic boundary", "[solver][polygon][periodic]") {
+    auto make = [](double shift) {
+        System<RegularPolygon<4>> sys;
+        sys.box = PeriodicBox{10.0};
+        const RegularPolygon<4> sq{0.5};
+        // corners pointing at each other (theta = 0 puts a vertex along +x)
+        sys.add_particle(sq, Pose{{sys.box.wrap(9.6 + shift), 1.0}, 0.0}, 1.0, {0.5, 0.0}, 0.0);
+        sys.add_particle(sq, Pose{{sys.box.wrap(0.45 + shift), 1.02}, std::numbers::pi / 4 * 0 + std::numbers::pi}, 1.0,
+                         {-0.5, 0.0}, 0.0);
+        return sys;
+    };
+    auto a = make(0.0), b = make(5.0);
+    StepSettings st = tight(1e-3);
+    st.alert = 0.01;
+    MoreauJean<RegularPolygon<4>, Coulomb, RoughWall> sa(Coulomb(0.3), RoughWall{}, st), sb(Coulomb(0.3), RoughWall{}, st);
+    std::size_t active = 0;
+    for (int k = 0; k < 400; ++k) {
+        const auto ra = sa.step(a), rb = sb.step(b);
+        REQUIRE(ra.pair_contacts == rb.pair_contacts);
+        active += ra.active_contacts;
+        for (std::size_t i = 0; i < 2; ++i) {
+            REQUIRE(std::isfinite(a.motion[i].vx));
+            REQUIRE(std::isfinite(a.motion[i].w));
+        }
+    }
+    CHECK(active > 0);
+    for (std::size_t i = 0; i < 2; ++i) {
+        CHECK(a.motion[i].vx == Approx(b.motion[i].vx).margin(1e-9));
+        CHECK(a.motion[i].vy == Approx(b.motion[i].vy).margin(1e-9));
+        CHECK(a.motion[i].w == Approx(b.motion[i].w).margin(1e-9));
+    }
+    // momentum kept through the corner impact
+    CHECK(a.mass[0] * a.motion[0].vx + a.mass[1] * a.motion[1].vx == Approx(0.0).margin(1e-12));
+}

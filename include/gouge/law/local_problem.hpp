@@ -165,6 +165,91 @@ template <int D>
     return true;
 }
 
+/// solve_closed_case for a case known at compile time: the same equations,
+/// with every loop bound and coefficient pattern fixed, so that the compiler
+/// reduces each case to its closed form.
+template <int D, LocalCase C>
+[[nodiscard]] inline bool solve_fixed_case(const LocalProblem<D>& p, std::type_identity_t<LocalVector<D>>& R) {
+    static_assert(!C.open);
+    constexpr Mode modes[2] = {C.tangential, C.rolling};
+    constexpr int k = 1 + (modes[0] == Mode::stick ? 1 : 0) + (D == 3 && modes[1] == Mode::stick ? 1 : 0);
+    const double bounds[2] = {p.mu, p.roll_limit};
+    double E[3][3] = {};
+    int rows[3] = {0, 0, 0};
+    int col = 1;
+    E[0][0] = 1.0;
+    for (int a = 1; a < D; ++a) {
+        if (modes[a - 1] == Mode::stick) {
+            E[a][col] = 1.0;
+            rows[col++] = a;
+        } else {
+            E[a][0] = (modes[a - 1] == Mode::positive ? -1.0 : 1.0) * bounds[a - 1];
+        }
+    }
+    double A[3][3] = {}, y[3] = {}, z[3] = {};
+    for (int r = 0; r < k; ++r) {
+        y[r] = -p.b[rows[r]];
+        for (int c = 0; c < k; ++c) {
+            double sum = 0.0;
+            for (int q = 0; q < D; ++q) sum += p.W[rows[r] * D + q] * E[q][c];
+            A[r][c] = sum;
+        }
+    }
+    if constexpr (k == 1) {
+        if (!(std::abs(A[0][0]) > 0.0)) return false;
+        z[0] = y[0] / A[0][0];
+    } else if constexpr (k == 2) {
+        const double det = A[0][0] * A[1][1] - A[0][1] * A[1][0];
+        if (!(std::abs(det) > 0.0)) return false;
+        z[0] = (y[0] * A[1][1] - A[0][1] * y[1]) / det;
+        z[1] = (A[0][0] * y[1] - A[1][0] * y[0]) / det;
+    } else {
+        if (!detail::solve_small(k, A, y, z)) return false;
+    }
+    for (int a = 0; a < D; ++a) {
+        double sum = 0.0;
+        for (int c = 0; c < k; ++c) sum += E[a][c] * z[c];
+        R[a] = sum;
+    }
+    return true;
+}
+
+/// Exact local solution over the compile-time list of closed cases Cs, tried
+/// in order after the open case; the first admissible wins, and when round-off
+/// leaves none admissible the least-violating one is returned.
+template <int D, LocalCase... Cs>
+[[nodiscard]] inline LocalVector<D> solve_by_fixed_cases(const LocalProblem<D>& p, LocalCase* which = nullptr) {
+    const LocalScales<D> s(p);
+    if (p.b[0] >= 0.0) {
+        if (which) *which = LocalCase{};
+        return LocalVector<D>{};
+    }
+    LocalVector<D> best{}, result{};
+    LocalCase best_case{};
+    double best_violation = INFINITY;
+    bool found = false;
+    auto attempt = [&]<LocalCase C>() {
+        LocalVector<D> R{};
+        if (!solve_fixed_case<D, C>(p, R)) return false;
+        const double v = case_violation(p, R, local_velocity(p, R), C, s);
+        if (v <= local_case_tolerance) {
+            result = R;
+            if (which) *which = C;
+            return true;
+        }
+        if (v < best_violation) {
+            best_violation = v;
+            best = R;
+            best_case = C;
+        }
+        return false;
+    };
+    found = (attempt.template operator()<Cs>() || ...);
+    if (found) return result;
+    if (which) *which = best_case;
+    return best;
+}
+
 /// Exact local solution by enumeration of `cases` in their order: the first
 /// admissible case wins (the laws can have several solutions when W is far
 /// from diagonal and μ is large); when round-off leaves none admissible, the

@@ -71,7 +71,8 @@ struct RollingFriction {
                 return {rn, rt, m};
             }
         }
-        return solve_by_cases(p, cases, which);
+        return solve_by_fixed_cases<3, cases[1], cases[2], cases[3], cases[4], cases[5], cases[6], cases[7], cases[8],
+                                    cases[9]>(p, which);
     }
 
     /// |R − Π_K(R − ρ Ũ)|² with Ũ = (ũ_n + μ_s|u_t| + μ_r|ℓ||w|, u_t, w).
