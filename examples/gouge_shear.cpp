@@ -82,62 +82,66 @@ int run(const Options& o, Law law) {
     std::string status = "completed", message;
     const auto t_shear = clock::now();
     double next_report = 0.0;
+    // the run's observers, called after every step: solver statistics,
+    // the recorded time series, progress lines
+    auto solver_statistics = [&](const gouge::CellSample& c, const auto&) {
+        const auto& r = c.report;
+        ++step;
+        step_seconds += r.seconds_detect + r.seconds_build + r.seconds_solve + r.seconds_integrate;
+        solve_seconds += r.seconds_solve;
+        stage[0] += r.seconds_detect;
+        stage[1] += r.seconds_build;
+        stage[2] += r.seconds_solve;
+        stage[3] += r.seconds_integrate;
+        updates += r.solve.updates;
+        converged += r.solve.converged;
+        sum_iter += r.solve.iterations;
+        sum_contacts += static_cast<double>(r.pair_contacts + r.wall_contacts);
+        side_side += r.side_side_pairs;
+        max_overlap = std::max(max_overlap, r.max_overlap);
+        last = c;
+    };
+    auto time_series = [&](const gouge::CellSample& c, const auto&) {
+        if (step % sample_every != 0) return;
+        const auto& r = c.report;
+        strain.push_back(c.strain);
+        qp.push_back(c.inv.q_over_p);
+        nu.push_back(c.solid_fraction);
+        z.push_back(c.z.z);
+        zb.push_back(c.z.z_backbone);
+        fl.push_back(c.z.floating_fraction);
+        syy.push_back(c.stress.yy);
+        sxy.push_back(c.stress.xy);
+        wsyy.push_back(c.wall_syy);
+        wsxy.push_back(c.wall_sxy);
+        asym.push_back(c.inv.asymmetry);
+        angle.push_back(c.inv.angle);
+        inum.push_back(c.inertial_number);
+        err.push_back(r.natural_map_error);
+        csv.row({double(step), c.strain, c.time, c.inv.q_over_p, c.inv.p, c.inv.q, c.solid_fraction, c.stress.xx,
+                 c.stress.xy, c.stress.yx, c.stress.yy, c.inv.angle, c.inv.asymmetry, c.wall_syy, c.wall_sxy,
+                 c.thickness, c.z.z, c.z.z_backbone, c.z.floating_fraction, double(r.solve.iterations),
+                 double(r.solve.converged), r.solve.quad, r.solve.maxm, r.natural_map_error,
+                 r.natural_map_error_walls, double(r.pair_contacts + r.wall_contacts), double(r.active_contacts),
+                 r.max_overlap, c.inertial_number});
+    };
+    auto progress = [&](const gouge::CellSample& c, const auto&) {
+        if (c.strain < next_report || o.quiet) return;
+        const auto& r = c.report;
+        const double el = std::chrono::duration<double>(clock::now() - t_shear).count();
+        const double eta = c.strain > 0 ? el * (s.strain - c.strain) / c.strain : 0.0;
+        fmt::print("  strain {:5.3f}  q/p {:6.3f}  nu {:.4f}  z {:.2f}  iter {:4d}  err {:.1e}  contacts {:5d}"
+                   "  {:5.0f} steps/s  ETA {}\n",
+                   c.strain, c.inv.q_over_p, c.solid_fraction, c.z.z, r.solve.iterations, r.natural_map_error,
+                   r.pair_contacts + r.wall_contacts, step / std::max(el, 1e-9), duration(eta));
+        std::fflush(stdout);
+        next_report += s.strain / 50.0;
+    };
     try {
-        while (cell.strain() < s.strain) {
-            if (stop_requested) {
-                status = "interrupted";
-                message = "stopped by a signal";
-                break;
-            }
-            const gouge::CellSample c = cell.step();
-            ++step;
-            const auto& r = c.report;
-            const double st = r.seconds_detect + r.seconds_build + r.seconds_solve + r.seconds_integrate;
-            step_seconds += st;
-            solve_seconds += r.seconds_solve;
-            stage[0] += r.seconds_detect;
-            stage[1] += r.seconds_build;
-            stage[2] += r.seconds_solve;
-            stage[3] += r.seconds_integrate;
-            updates += r.solve.updates;
-            converged += r.solve.converged;
-            sum_iter += r.solve.iterations;
-            sum_contacts += static_cast<double>(r.pair_contacts + r.wall_contacts);
-            side_side += r.side_side_pairs;
-            max_overlap = std::max(max_overlap, r.max_overlap);
-            last = c;
-            if (step % sample_every == 0) {
-                strain.push_back(c.strain);
-                qp.push_back(c.inv.q_over_p);
-                nu.push_back(c.solid_fraction);
-                z.push_back(c.z.z);
-                zb.push_back(c.z.z_backbone);
-                fl.push_back(c.z.floating_fraction);
-                syy.push_back(c.stress.yy);
-                sxy.push_back(c.stress.xy);
-                wsyy.push_back(c.wall_syy);
-                wsxy.push_back(c.wall_sxy);
-                asym.push_back(c.inv.asymmetry);
-                angle.push_back(c.inv.angle);
-                inum.push_back(c.inertial_number);
-                err.push_back(r.natural_map_error);
-                csv.row({double(step), c.strain, c.time, c.inv.q_over_p, c.inv.p, c.inv.q, c.solid_fraction,
-                         c.stress.xx, c.stress.xy, c.stress.yx, c.stress.yy, c.inv.angle, c.inv.asymmetry, c.wall_syy,
-                         c.wall_sxy, c.thickness, c.z.z, c.z.z_backbone, c.z.floating_fraction,
-                         double(r.solve.iterations), double(r.solve.converged), r.solve.quad, r.solve.maxm,
-                         r.natural_map_error, r.natural_map_error_walls, double(r.pair_contacts + r.wall_contacts), double(r.active_contacts),
-                         r.max_overlap, c.inertial_number});
-            }
-            if (c.strain >= next_report && !o.quiet) {
-                const double el = std::chrono::duration<double>(clock::now() - t_shear).count();
-                const double eta = c.strain > 0 ? el * (s.strain - c.strain) / c.strain : 0.0;
-                fmt::print("  strain {:5.3f}  q/p {:6.3f}  nu {:.4f}  z {:.2f}  iter {:4d}  err {:.1e}  contacts {:5d}"
-                           "  {:5.0f} steps/s  ETA {}\n",
-                           c.strain, c.inv.q_over_p, c.solid_fraction, c.z.z, r.solve.iterations, r.natural_map_error,
-                           r.pair_contacts + r.wall_contacts, step / std::max(el, 1e-9), duration(eta));
-                std::fflush(stdout);
-                next_report += s.strain / 50.0;
-            }
+        cell.shear_to(s.strain, [] { return !stop_requested; }, solver_statistics, time_series, progress);
+        if (stop_requested) {
+            status = "interrupted";
+            message = "stopped by a signal";
         }
     } catch (const gouge::Error& e) {
         status = "failed";
@@ -174,6 +178,7 @@ int run(const Options& o, Law law) {
     j["steps"] = step;
     j["compaction_steps"] = compaction_steps;
     j["compacted"] = cell.compacted();
+    j["initial_max_overlap"] = cell.initial_overlap();
     j["particles"] = s.particles;
     j["shape"] = o.shape;
     if (o.shape == "polygon") j["sides"] = o.sides;

@@ -133,14 +133,14 @@ public:
         st.restore_penetration = true;
         st.alert = std::max(5.0 * s_.alert, 0.2);  // the wall falls a quarter of it per step
         st.dt = compaction_dt * std::sqrt(s_.density / s_.pressure);  // independent of the shear's h
-        st.nlgs.tolerance = std::max(s_.tolerance, 1e-3);  // the packing, not its forces, is what counts here
+        st.nlgs.tolerance = s_.tolerance;
         MoreauJean<S, Coulomb, RoughWall> stepper(Coulomb(0.0), RoughWall{}, st);
         const double v_cap = 0.25 * st.alert / st.dt;
         double window_sum = 0.0, previous_mean = -1.0;
         int k = 0;
         compacted_ = false;
         for (; k < s_.compaction_max_steps; ++k) {
-            stepper.step(sys_);
+            initial_overlap_ = stepper.step(sys_).max_overlap;
             BodyMotion& top = sys_.motion[sys_.wall_body(1)];
             top.vy = std::max(top.vy, -v_cap);  // a falling wall must not outrun the alert distance
             if (progress && k % 200 == 0) progress(k, thickness());
@@ -203,6 +203,20 @@ public:
         return c;
     }
 
+    /// Shears until γ reaches `strain` (or `keep_going()` turns false), calling
+    /// every observer as observer(sample, *this) after each step: the analysis
+    /// functors and writers of a run. Returns the steps made.
+    template <class KeepGoing, class... Observers>
+    long shear_to(double strain, KeepGoing&& keep_going, Observers&&... observers) {
+        long steps = 0;
+        while (this->strain() < strain && keep_going()) {
+            const CellSample c = step();
+            ++steps;
+            (observers(c, *this), ...);
+        }
+        return steps;
+    }
+
     /// γ = Δx / H.
     [[nodiscard]] double strain() const { return sys_.wall[1].shift / thickness(); }
     /// H, the distance between the walls.
@@ -217,6 +231,8 @@ public:
     [[nodiscard]] double mean_diameter() const { return mean_diameter_; }
     /// The top wall's mass M.
     [[nodiscard]] double wall_mass() const { return wall_mass_; }
+    /// Largest overlap at the end of the compaction (the initial packing's).
+    [[nodiscard]] double initial_overlap() const { return initial_overlap_; }
     /// Whether the compaction reached rest before its cap.
     [[nodiscard]] bool compacted() const { return compacted_; }
     /// Solid fraction now.
@@ -246,7 +262,7 @@ private:
     System<S> sys_;
     std::optional<Stepper> stepper_;
     double mean_diameter_ = 1.0, particle_area_ = 0.0, width_ = 0.0, wall_mass_ = 0.0;
-    double shear_rate_ = 0.0, dt_ = 0.0, time_ = 0.0;
+    double shear_rate_ = 0.0, dt_ = 0.0, time_ = 0.0, initial_overlap_ = 0.0;
     bool compacted_ = false;
 };
 
