@@ -27,8 +27,11 @@ target_link_libraries(gouge INTERFACE Eigen3::Eigen fmt::fmt Boost::headers)
 add_library(gouge_project_options INTERFACE)
 target_compile_options(gouge_project_options INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${GOUGE_WERROR}>:-Werror>)
 if(GOUGE_SANITIZE)
-  target_compile_options(gouge_project_options INTERFACE -fsanitize=${GOUGE_SANITIZE} -fno-omit-frame-pointer)
-  target_link_options(gouge_project_options INTERFACE -fsanitize=${GOUGE_SANITIZE})
+  # -Wno-maybe-uninitialized: GCC 12 reports false positives inside libstdc++'s <regex>
+  # (pulled in by Catch2) once the sanitizers instrument it
+  target_compile_options(gouge_project_options INTERFACE -fsanitize=${GOUGE_SANITIZE} -fno-sanitize-recover=all
+                         -fno-omit-frame-pointer -Wno-maybe-uninitialized)
+  target_link_options(gouge_project_options INTERFACE -fsanitize=${GOUGE_SANITIZE} -fno-sanitize-recover=all)
 endif()
 
 if(GOUGE_BUILD_EXAMPLES)

@@ -17,6 +17,7 @@ void run(const std::string& shape, std::size_t n, double mu_r, Law law, int step
          const std::string& commit, const std::string& machine) {
     gouge::ShearCellSettings s;
     s.particles = n;
+    s.compaction_tolerance = 1e-3;  // the preparation is not timed: a looser solve is enough
     gouge::ShearCell<S, Law> cell(s, law);
     cell.compact();
     cell.start_shear();

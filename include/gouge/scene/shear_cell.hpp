@@ -52,6 +52,7 @@ struct ShearCellSettings {
     double wall_mass = 0.0;          ///< top wall mass; 0: ρ L d (one layer of grains)
     double loose_fraction = 0.5;     ///< solid fraction of the random placement
     int compaction_max_steps = 20000;  ///< cap on compaction steps
+    double compaction_tolerance = 0.0;  ///< NLGS tolerance of the compaction; 0: `tolerance`
     std::uint64_t seed = 1;          ///< random seed
 
     /// Throws gouge::Error naming the first invalid setting.
@@ -133,7 +134,7 @@ public:
         st.restore_penetration = true;
         st.alert = std::max(5.0 * s_.alert, 0.2);  // the wall falls a quarter of it per step
         st.dt = compaction_dt * std::sqrt(s_.density / s_.pressure);  // independent of the shear's h
-        st.nlgs.tolerance = s_.tolerance;
+        st.nlgs.tolerance = s_.compaction_tolerance > 0.0 ? s_.compaction_tolerance : s_.tolerance;
         MoreauJean<S, Coulomb, RoughWall> stepper(Coulomb(0.0), RoughWall{}, st);
         const double v_cap = 0.25 * st.alert / st.dt;
         double window_sum = 0.0, previous_mean = -1.0;
