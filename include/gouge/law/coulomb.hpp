@@ -4,7 +4,7 @@
 //   r_n ≥ 0, ũ_n ≥ 0, r_n ũ_n = 0;
 //   |r_t| ≤ μ r_n, u_t = 0 if |r_t| < μ r_n, r_t = −μ r_n sign(u_t) if u_t ≠ 0.
 // Exact local solve: cases tried in the order open, stick, slide+ (u_t > 0),
-// slide− (u_t < 0); the first admissible wins (see solve_by_cases).
+// slide− (u_t < 0); the first admissible wins (see solve_by_fixed_cases).
 #include <cmath>
 
 #include "gouge/core/error.hpp"
@@ -71,7 +71,7 @@ struct Coulomb {
                 return {r, mu * r};
             }
         }
-        return solve_by_cases(p, cases, which);  // round-off at a case boundary
+        return solve_by_fixed_cases<2, cases[1], cases[2], cases[3]>(p, which);  // round-off at a case boundary
     }
 
     /// |R − Π_K(R − ρ Ũ)|² with Ũ = (ũ_n + μ|u_t|, u_t) (De Saxcé's modified velocity).

@@ -126,48 +126,10 @@ inline bool solve_small(int k, double A[3][3], double y[3], double z[3]) {
 
 }  // namespace detail
 
-/// Solves the closed case `c` (c.open false): the normal row and the row of
-/// every sticking unknown are zero; a sliding (rolling) unknown is ∓ its bound.
-/// Returns false when the case's linear system is singular.
-template <int D>
-[[nodiscard]] inline bool solve_closed_case(const LocalProblem<D>& p, const LocalCase& c, std::type_identity_t<LocalVector<D>>& R) {
-    // R = E z: column 0 carries r_n and the impulses tied to it by sliding/rolling.
-    double E[3][3] = {};
-    int rows[3] = {0, 0, 0};
-    int k = 1;
-    E[0][0] = 1.0;
-    const Mode modes[2] = {c.tangential, c.rolling};
-    const double bounds[2] = {p.mu, p.roll_limit};
-    for (int a = 1; a < D; ++a) {
-        const Mode m = modes[a - 1];
-        if (m == Mode::stick) {
-            E[a][k] = 1.0;
-            rows[k++] = a;
-        } else {
-            E[a][0] = (m == Mode::positive ? -1.0 : 1.0) * bounds[a - 1];
-        }
-    }
-    double A[3][3] = {}, y[3] = {}, z[3] = {};
-    for (int r = 0; r < k; ++r) {
-        y[r] = -p.b[rows[r]];
-        for (int col = 0; col < k; ++col) {
-            double s = 0.0;
-            for (int q = 0; q < D; ++q) s += p.W[rows[r] * D + q] * E[q][col];
-            A[r][col] = s;
-        }
-    }
-    if (!detail::solve_small(k, A, y, z)) return false;
-    for (int a = 0; a < D; ++a) {
-        double s = 0.0;
-        for (int col = 0; col < k; ++col) s += E[a][col] * z[col];
-        R[a] = s;
-    }
-    return true;
-}
-
-/// solve_closed_case for a case known at compile time: the same equations,
-/// with every loop bound and coefficient pattern fixed, so that the compiler
-/// reduces each case to its closed form.
+/// Solves the closed case C (known at compile time, so that the compiler
+/// reduces it to its closed form): the normal row and the row of every
+/// sticking unknown are zero; a sliding (rolling) unknown is ∓ its bound times
+/// r_n. Returns false when the case's linear system is singular.
 template <int D, LocalCase C>
 [[nodiscard]] inline bool solve_fixed_case(const LocalProblem<D>& p, std::type_identity_t<LocalVector<D>>& R) {
     static_assert(!C.open);
@@ -214,9 +176,11 @@ template <int D, LocalCase C>
     return true;
 }
 
-/// Exact local solution over the compile-time list of closed cases Cs, tried
-/// in order after the open case; the first admissible wins, and when round-off
-/// leaves none admissible the least-violating one is returned.
+/// Exact local solution by enumeration: the open case, then the closed cases
+/// Cs in their order; the first admissible case wins (the laws can have several
+/// solutions when W is far from diagonal and μ is large), and when round-off
+/// leaves none admissible the least-violating one is returned. `which`, when
+/// given, receives the case.
 template <int D, LocalCase... Cs>
 [[nodiscard]] inline LocalVector<D> solve_by_fixed_cases(const LocalProblem<D>& p, LocalCase* which = nullptr) {
     const LocalScales<D> s(p);
@@ -246,36 +210,6 @@ template <int D, LocalCase... Cs>
     };
     found = (attempt.template operator()<Cs>() || ...);
     if (found) return result;
-    if (which) *which = best_case;
-    return best;
-}
-
-/// Exact local solution by enumeration of `cases` in their order: the first
-/// admissible case wins (the laws can have several solutions when W is far
-/// from diagonal and μ is large); when round-off leaves none admissible, the
-/// least-violating case is returned. `which`, when given, receives the case.
-template <int D, std::size_t N>
-[[nodiscard]] inline LocalVector<D> solve_by_cases(const LocalProblem<D>& p,
-                                                   const std::array<LocalCase, N>& cases,
-                                                   LocalCase* which = nullptr) {
-    const LocalScales<D> s(p);
-    LocalVector<D> best{};
-    LocalCase best_case{};
-    double best_violation = INFINITY;
-    for (const LocalCase& c : cases) {
-        LocalVector<D> R{};
-        if (!c.open && !solve_closed_case(p, c, R)) continue;
-        const double v = case_violation(p, R, local_velocity(p, R), c, s);
-        if (v <= local_case_tolerance) {
-            if (which) *which = c;
-            return R;
-        }
-        if (v < best_violation) {
-            best_violation = v;
-            best = R;
-            best_case = c;
-        }
-    }
     if (which) *which = best_case;
     return best;
 }

@@ -6,7 +6,7 @@
 //   |m| ≤ μ_r |ℓ| r_n, w = 0 if |m| < μ_r |ℓ| r_n, m = −μ_r |ℓ| r_n sign(w) if w ≠ 0,
 // ℓ the branch vector. Exact local solve over the cases, in order: open;
 // then (tangential, rotational) = (stick, lock), (stick, roll±), (slide±, lock),
-// (slide±, roll±); the first admissible wins (see solve_by_cases).
+// (slide±, roll±); the first admissible wins (see solve_by_fixed_cases).
 #include <cmath>
 
 #include "gouge/core/error.hpp"
@@ -48,7 +48,7 @@ struct RollingFriction {
 
     /// Exact solution of the 3×3 local problem. The two commonest cases, open
     /// and (stick, lock), have closed forms (the latter by the adjugate of W);
-    /// the others go through solve_by_cases.
+    /// the others go through solve_by_fixed_cases.
     [[nodiscard]] static LocalVector<3> solve(const LocalProblem<3>& p, LocalCase* which = nullptr) {
         if (p.b[0] >= 0.0) {  // open: the common case of a separating contact, no solve
             if (which) *which = cases[0];

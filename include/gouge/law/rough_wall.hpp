@@ -34,15 +34,16 @@ struct RoughWall {
             return {0.0, 0.0, 0.0};
         }
         LocalVector<3> R{};
-        const LocalCase stuck{false, Mode::stick, Mode::stick};
-        if (solve_closed_case(p, stuck, R) && R[0] >= 0.0) {
+        constexpr LocalCase stuck{false, Mode::stick, Mode::stick};
+        if (solve_fixed_case<3, stuck>(p, R) && R[0] >= 0.0) {
             if (which) *which = stuck;
             return R;
         }
         LocalProblem<3> finite = p;
         finite.mu = fallback_coefficient;
         finite.roll_limit = fallback_coefficient;
-        return solve_by_cases(finite, RollingFriction::cases, which);
+        constexpr auto& c = RollingFriction::cases;
+        return solve_by_fixed_cases<3, c[1], c[2], c[3], c[4], c[5], c[6], c[7], c[8], c[9]>(finite, which);
     }
 
     /// Residual of the law: the natural map of the normal part,
