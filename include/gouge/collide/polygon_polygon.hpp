@@ -91,6 +91,27 @@ inline Vec2 closest_on_segment(const Vec2& a, const Vec2& b, const Vec2& p) {
     return a + t * ab;
 }
 
+/// The nearest pair (vertex of X, point on a side of Y) among the vertices of
+/// X within ±W of ix and the sides of Y within [iy − W, iy + W): updates best,
+/// on_x, on_y.
+template <int NX, int NY>
+void nearest_vertex_side(const PolygonFrame<NX>& X, int ix, const PolygonFrame<NY>& Y, int iy, double& best,
+                         Vec2& on_x, Vec2& on_y) {
+    constexpr int W = 2;  // window of features around the support vertices
+    for (int a = -W; a <= W; ++a) {
+        const Vec2& xv = X.v[X.wrap(ix + a)];
+        for (int b = -W; b < W; ++b) {
+            const Vec2 c = closest_on_segment(Y.v[Y.wrap(iy + b)], Y.v[Y.wrap(iy + b + 1)], xv);
+            const double d = (c - xv).norm();
+            if (d < best) {
+                best = d;
+                on_x = xv;
+                on_y = c;
+            }
+        }
+    }
+}
+
 /// Exact distance of separated convex polygons from the features near the
 /// reference direction u (from P towards Q): returns the distance and the two
 /// closest points (on P, on Q).
@@ -98,29 +119,8 @@ template <int NP, int NQ>
 double exact_distance(const PolygonFrame<NP>& P, const PolygonFrame<NQ>& Q, const Vec2& u, Vec2& on_p, Vec2& on_q) {
     double best = INFINITY;
     const int ip = P.support(u), iq = Q.support(-u);
-    constexpr int W = 2;  // window of features around the support vertices
-    for (int a = -W; a <= W; ++a) {
-        const Vec2& pv = P.v[P.wrap(ip + a)];
-        for (int b = -W; b < W; ++b) {
-            const Vec2 c = closest_on_segment(Q.v[Q.wrap(iq + b)], Q.v[Q.wrap(iq + b + 1)], pv);
-            const double d = (c - pv).norm();
-            if (d < best) {
-                best = d;
-                on_p = pv;
-                on_q = c;
-            }
-        }
-        const Vec2& qv = Q.v[Q.wrap(iq + a)];
-        for (int b = -W; b < W; ++b) {
-            const Vec2 c = closest_on_segment(P.v[P.wrap(ip + b)], P.v[P.wrap(ip + b + 1)], qv);
-            const double d = (c - qv).norm();
-            if (d < best) {
-                best = d;
-                on_p = c;
-                on_q = qv;
-            }
-        }
-    }
+    nearest_vertex_side(P, ip, Q, iq, best, on_p, on_q);  // vertices of P against sides of Q
+    nearest_vertex_side(Q, iq, P, ip, best, on_q, on_p);  // and the other way round
     return best;
 }
 
