@@ -12,11 +12,14 @@
 
 namespace {
 
+int compaction_steps = 20000;  // cap on the (untimed) preparation
+
 template <class S, class Law>
 void run(const std::string& shape, std::size_t n, double mu_r, Law law, int steps, double warmup,
          const std::string& commit, const std::string& machine) {
     gouge::ShearCellSettings s;
     s.particles = n;
+    s.compaction_max_steps = compaction_steps;
     s.compaction_tolerance = 1e-3;  // the preparation is not timed: a looser solve is enough
     gouge::ShearCell<S, Law> cell(s, law);
     cell.compact();
@@ -62,6 +65,7 @@ int main(int argc, char** argv) {
         .option("sides", sides, "polygon sides (3, 4, 6 or 8)", 3, 8)
         .option("steps", steps, "timed steps", 1, 100000000)
         .option("warmup-strain", warmup, "strain sheared before timing", 0.0, 10.0)
+        .option("compaction-steps", compaction_steps, "cap on the compaction steps of the preparation", 1, 1000000)
         .option("commit", commit, "commit measured (for the CSV)")
         .option("machine", machine, "machine measured (for the CSV)")
         .flag("header", header, "print the CSV header first");
