@@ -6,12 +6,12 @@ import sys
 path = sys.argv[1] if len(sys.argv) > 1 else "benchmarks/results/shear_step.csv"
 rows = list(csv.DictReader(open(path)))
 print("| shape | N | μ_r | steps/s | ms/step | contact points | side–side pairs | iterations/step "
-      "| contact updates/s | broad+narrow | converged |")
-print("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
+      "| contact updates/s | broad+narrow | converged | commit |")
+print("| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | --- |")
 for r in rows:
     sps = float(r["steps_per_second"])
     print(f"| {r['shape']} | {r['particles']} | {r['mu_r']} | {sps:.2f} | {1000 / sps:.1f} | {float(r['contacts']):.0f} "
           f"| {float(r['side_side_pairs']):.0f} | {float(r['iterations_per_step']):.0f} "
           f"| {float(r['contact_updates_per_second']):.3g} | {100 * float(r['detect_fraction']):.1f} % "
-          f"| {100 * float(r['converged_fraction']):.0f} % |")
-print(f"\ncommit {rows[0]['commit']}, machine {rows[0]['machine']}")
+          f"| {100 * float(r['converged_fraction']):.0f} % | {r['commit']} |")
+print(f"\nmachine: {rows[0]['machine']}")
