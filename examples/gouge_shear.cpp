@@ -74,11 +74,10 @@ int run(const Options& o, Law law) {
                           "max_overlap", "inertial_number"});
     std::size_t side_side = 0;
     std::vector<double> strain, qp, nu, z, zb, fl, syy, sxy, wsyy, wsxy, asym, angle, inum, err;
-    double solve_seconds = 0.0, step_seconds = 0.0, sum_iter = 0.0, sum_contacts = 0.0, max_overlap = 0.0;
+    double step_seconds = 0.0, sum_iter = 0.0, sum_contacts = 0.0, max_overlap = 0.0;
     double stage[4] = {0, 0, 0, 0};
     std::size_t updates = 0, converged = 0;
     long step = 0;
-    gouge::CellSample last;
     std::string status = "completed", message;
     const auto t_shear = clock::now();
     double next_report = 0.0;
@@ -88,7 +87,6 @@ int run(const Options& o, Law law) {
         const auto& r = c.report;
         ++step;
         step_seconds += r.seconds_detect + r.seconds_build + r.seconds_solve + r.seconds_integrate;
-        solve_seconds += r.seconds_solve;
         stage[0] += r.seconds_detect;
         stage[1] += r.seconds_build;
         stage[2] += r.seconds_solve;
@@ -99,7 +97,6 @@ int run(const Options& o, Law law) {
         sum_contacts += static_cast<double>(r.pair_contacts + r.wall_contacts);
         side_side += r.side_side_pairs;
         max_overlap = std::max(max_overlap, r.max_overlap);
-        last = c;
     };
     auto time_series = [&](const gouge::CellSample& c, const auto&) {
         if (step % sample_every != 0) return;

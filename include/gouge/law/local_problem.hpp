@@ -183,11 +183,11 @@ template <int D, LocalCase C>
 /// given, receives the case.
 template <int D, LocalCase... Cs>
 [[nodiscard]] inline LocalVector<D> solve_by_fixed_cases(const LocalProblem<D>& p, LocalCase* which = nullptr) {
-    const LocalScales<D> s(p);
     if (p.b[0] >= 0.0) {
         if (which) *which = LocalCase{};
         return LocalVector<D>{};
     }
+    const LocalScales<D> s(p);
     LocalVector<D> best{}, result{};
     LocalCase best_case{};
     double best_violation = INFINITY;
