@@ -1,7 +1,10 @@
 find_package(nlohmann_json 3 REQUIRED)  # summary.json: a well-kept, header-only JSON library from Debian
+# network.png: cairo rasterises (anti-aliased) and encodes PNG, better than code of ours would
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(cairo REQUIRED IMPORTED_TARGET cairo)
 
 add_executable(gouge-shear gouge_shear.cpp)
-target_link_libraries(gouge-shear PRIVATE gouge::gouge gouge_project_options nlohmann_json::nlohmann_json)
+target_link_libraries(gouge-shear PRIVATE gouge::gouge gouge_project_options nlohmann_json::nlohmann_json PkgConfig::cairo)
 install(TARGETS gouge-shear RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 add_executable(gouge-rolling-work gouge_rolling_work.cpp)

@@ -1,6 +1,7 @@
 // gouge-shear: a polydisperse disk packing sheared between rough walls at
 // constant confining stress, periodic in x (the cell of Estrada et al. 2011).
-// Writes summary.json, timeseries.csv and network.svg to --out.
+// Writes summary.json, timeseries.csv, pdf.csv, network.svg and network.png to
+// --out, and VTK snapshots to --out/vtk every --vtk-every steps.
 #include <atomic>
 #include <chrono>
 #include <csignal>
@@ -11,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "gouge/gouge.hpp"
+#include "gouge/io/png_network.hpp"
 
 namespace {
 
@@ -23,6 +25,8 @@ struct Options {
     int threads = 1;
     std::string shape = "disk";
     int sides = 6;
+    long vtk_every = 0;
+    gouge::ForcePdfFitSettings pdf;
     std::string out = "gouge-shear-out";
     bool quiet = false;
 };
@@ -71,9 +75,14 @@ int run(const Options& o, Law law) {
                           "sigma_yx", "sigma_yy", "principal_angle", "asymmetry", "wall_sigma_yy", "wall_sigma_xy",
                           "thickness", "coordination", "coordination_backbone", "floating_fraction", "iterations",
                           "converged", "quad", "maxm", "natural_map_error", "natural_map_error_walls", "contacts", "active_contacts",
-                          "max_overlap", "inertial_number"});
+                          "max_overlap", "inertial_number", "a_c", "a_n", "a_t", "theta_c", "theta_n",
+                          "theta_t", "harmonic_q_over_p", "a_c_fit", "a_n_fit", "a_t_fit", "mean_normal_force"});
     std::size_t side_side = 0;
     std::vector<double> strain, qp, nu, z, zb, fl, syy, sxy, wsyy, wsxy, asym, angle, inum, err;
+    std::vector<double> ac, an, at, thc, harm, ac_fit, an_fit, at_fit, harm_fit;
+    gouge::ForcePdf pdf;
+    std::optional<gouge::VtkSeries> vtk;
+    if (o.vtk_every > 0) vtk.emplace(dir / "vtk");
     double step_seconds = 0.0, sum_iter = 0.0, sum_contacts = 0.0, max_overlap = 0.0;
     double stage[4] = {0, 0, 0, 0};
     std::size_t updates = 0, converged = 0;
@@ -115,12 +124,26 @@ int run(const Options& o, Law law) {
         angle.push_back(c.inv.angle);
         inum.push_back(c.inertial_number);
         err.push_back(r.natural_map_error);
+        // microstructure: anisotropies both ways, and the forces of the PDF over the last half
+        const auto forces = gouge::pair_forces(cell.stepper().pair_contacts(), dt);
+        const auto a = gouge::anisotropy_from_tensors(forces);
+        const auto af = gouge::anisotropy_from_histograms(forces);
+        ac.push_back(a.a_c), an.push_back(a.a_n), at.push_back(a.a_t), thc.push_back(a.theta_c);
+        harm.push_back(a.harmonic_q_over_p());
+        ac_fit.push_back(af.a_c), an_fit.push_back(af.a_n), at_fit.push_back(af.a_t);
+        harm_fit.push_back(af.harmonic_q_over_p());
+        if (c.strain >= 0.5 * s.strain) pdf.add(forces);
         csv.row({double(step), c.strain, c.time, c.inv.q_over_p, c.inv.p, c.inv.q, c.solid_fraction, c.stress.xx,
                  c.stress.xy, c.stress.yx, c.stress.yy, c.inv.angle, c.inv.asymmetry, c.wall_syy, c.wall_sxy,
                  c.thickness, c.z.z, c.z.z_backbone, c.z.floating_fraction, double(r.solve.iterations),
                  double(r.solve.converged), r.solve.quad, r.solve.maxm, r.natural_map_error,
                  r.natural_map_error_walls, double(r.pair_contacts + r.wall_contacts), double(r.active_contacts),
-                 r.max_overlap, c.inertial_number});
+                 r.max_overlap, c.inertial_number, a.a_c, a.a_n, a.a_t, a.theta_c, a.theta_n, a.theta_t,
+                 a.harmonic_q_over_p(), af.a_c, af.a_n, af.a_t, a.mean_fn});
+    };
+    auto snapshots = [&](const gouge::CellSample& c, const auto& sc) {
+        if (vtk && step % o.vtk_every == 0)
+            vtk->write(c.time, sc.system(), sc.stepper().pair_contacts(), sc.stepper().wall_contacts(), dt);
     };
     auto progress = [&](const gouge::CellSample& c, const auto&) {
         if (c.strain < next_report || o.quiet) return;
@@ -135,7 +158,8 @@ int run(const Options& o, Law law) {
         next_report += s.strain / 50.0;
     };
     try {
-        cell.shear_to(s.strain, [] { return !stop_requested; }, solver_statistics, time_series, progress);
+        cell.shear_to(s.strain, [] { return !stop_requested; }, solver_statistics, time_series, snapshots,
+                      progress);
         if (stop_requested) {
             status = "interrupted";
             message = "stopped by a signal";
@@ -168,6 +192,25 @@ int run(const Options& o, Law law) {
     j["asymmetry"] = stat(asym);
     j["principal_angle"] = stat(angle);
     j["natural_map_error"] = stat(err);
+    j["anisotropy"] = {{"method", "tensors (fabric and force tensors, physics.md 6)"},
+                       {"a_c", stat(ac)},
+                       {"a_n", stat(an)},
+                       {"a_t", stat(at)},
+                       {"theta_c", stat(thc)},
+                       {"harmonic_q_over_p", stat(harm)},
+                       {"from_histograms",
+                        {{"a_c", stat(ac_fit)}, {"a_n", stat(an_fit)}, {"a_t", stat(at_fit)},
+                         {"harmonic_q_over_p", stat(harm_fit)}}}};
+    const auto pdf_fit = pdf.fit(o.pdf);
+    auto finite_or_null = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+    j["pdf"] = {{"alpha", finite_or_null(pdf_fit.alpha)},
+                {"beta", finite_or_null(pdf_fit.beta)},
+                {"alpha_range", {o.pdf.alpha_from, o.pdf.alpha_to}},
+                {"beta_range", {o.pdf.beta_from, o.pdf.beta_to}},
+                {"alpha_classes_used", pdf_fit.alpha_points},
+                {"beta_classes_used", pdf_fit.beta_points},
+                {"forces", pdf.size()}};
+    if (vtk) j["vtk_snapshots"] = vtk->frames();
     j["pressure"] = s.pressure;
     j["strain"] = cell.strain();
     j["target_strain"] = s.strain;
@@ -207,27 +250,18 @@ int run(const Options& o, Law law) {
     j["max_overlap"] = max_overlap;
     gouge::write_file_atomically(dir / "summary.json", j.dump(2) + "\n");
 
-    // force network of the last state
-    const auto& sys = cell.system();
-    const auto& pairs = cell.stepper().pair_contacts();
-    const auto& walls = cell.stepper().wall_contacts();
-    const auto floating = gouge::floating_particles(sys.particle_count(), gouge::force_bearing_pairs(pairs), walls);
-    std::vector<gouge::NetworkParticle> parts;
-    for (std::size_t i = 0; i < sys.particle_count(); ++i)
-        parts.push_back(gouge::network_particle(sys.shape[i], sys.pose[i], floating[i] != 0));
-    std::vector<gouge::NetworkEdge> edges;
-    for (std::size_t c = 0; c < pairs.size(); ++c) {
-        const auto& r = pairs.rows[c];
-        if (c > 0 && pairs.rows[c - 1].i == r.i && pairs.rows[c - 1].j == r.j) {  // side–side: one resultant
-            edges.back().normal_force += r.R[0] / dt;
-            continue;
-        }
-        const gouge::Vec2 a = sys.pose[r.i].x, b = sys.pose[r.j].x;
-        const gouge::Vec2 d = sys.box.minimum_image(a - b);
-        edges.push_back({a, a - d, b, b + d, r.R[0] / dt});
+    // the force PDF (classes of width 0.1 up to 10 mean forces) and the network of the last state
+    {
+        std::vector<double> edges;
+        for (int k = 0; k <= 100; ++k) edges.push_back(0.1 * k);
+        gouge::CsvWriter pcsv(dir / "pdf.csv", {"from", "to", "density", "count"});
+        for (const auto& d : pdf.density(edges)) pcsv.row({d.from, d.to, d.density, double(d.count)});
+        pcsv.flush();
     }
-    gouge::write_file_atomically(dir / "network.svg",
-                                 gouge::network_svg(parts, edges, cell.width(), sys.wall[0].y, sys.wall[1].y));
+    const auto picture = gouge::network_picture(cell.system(), cell.stepper().pair_contacts(),
+                                                cell.stepper().wall_contacts(), dt);
+    gouge::write_file_atomically(dir / "network.svg", gouge::network_svg(picture));
+    gouge::write_network_png(picture, dir / "network.png", std::clamp(1600.0 / cell.width(), 4.0, 40.0));
 
     auto row = [](const char* name, const nlohmann::json& v) {
         fmt::print("  {:<26} {:>10.4f} ± {:.4f}\n", name, v["mean"].get<double>(), v["std"].get<double>());
@@ -243,11 +277,19 @@ int run(const Options& o, Law law) {
     row("sigma_xy (f_x l_y)", j["sigma_xy"]);
     row("wall shear traction", j["wall_sigma_xy"]);
     row("inertial number", j["inertial_number"]);
+    row("a_c", j["anisotropy"]["a_c"]);
+    row("a_n", j["anisotropy"]["a_n"]);
+    row("a_t", j["anisotropy"]["a_t"]);
+    row("(a_c + a_n + a_t)/2", j["anisotropy"]["harmonic_q_over_p"]);
+    fmt::print("  {:<26} {:>10.3f}   (f/<f> in [{}, {}])\n  {:<26} {:>10.3f}   (f/<f> in [{}, {}])\n", "PDF alpha",
+               pdf_fit.alpha, o.pdf.alpha_from, o.pdf.alpha_to, "PDF beta", pdf_fit.beta, o.pdf.beta_from,
+               o.pdf.beta_to);
     fmt::print("  {:<26} {:>10.1f}\n  {:<26} {:>10.3f}\n  {:<26} {:>10.3g}\n  {:<26} {:>10.3g}\n  {:<26} {:>10}\n",
                "iterations per step", sum_iter / steps_d, "converged fraction", double(converged) / steps_d,
                "contact updates / s", j["contact_updates_per_second"].get<double>(), "max overlap / d", max_overlap,
                "wall time", duration(wall_seconds));
-    fmt::print("wrote {}/summary.json, timeseries.csv, network.svg\n", dir.string());
+    fmt::print("wrote {}/summary.json, timeseries.csv, pdf.csv, network.svg, network.png{}\n", dir.string(),
+               vtk ? fmt::format(", vtk/ ({} snapshots)", vtk->frames()) : std::string());
     if (status == "failed") {
         fmt::print(stderr, "gouge-shear: error: {} (results up to step {} are in {})\n", message, step, dir.string());
         return 3;
@@ -307,6 +349,11 @@ int main(int argc, char** argv) {
         .option("shape", o.shape, "particle shape", {"disk", "polygon"})
         .option("sides", o.sides, "sides of the polygons: 3-8, 10, 12, 15, 20, 30 or 60", 3, 60)
         .option("out", o.out, "output directory")
+        .option("vtk-every", o.vtk_every, "write VTK snapshots every K steps (0: none)", 0, 1000000000)
+        .option("pdf-alpha-from", o.pdf.alpha_from, "force PDF: power-law fit range start (f/<f>)", 1e-6, 1.0)
+        .option("pdf-alpha-to", o.pdf.alpha_to, "force PDF: power-law fit range end", 1e-6, 1.0)
+        .option("pdf-beta-from", o.pdf.beta_from, "force PDF: exponential fit range start", 0.0, 100.0)
+        .option("pdf-beta-to", o.pdf.beta_to, "force PDF: exponential fit range end", 0.0, 100.0)
         .flag("restore-penetration", c.restore_penetration, "gap term g/h: overlaps are pushed apart")
         .flag("quiet", o.quiet, "no progress lines");
     try {
@@ -320,6 +367,9 @@ int main(int argc, char** argv) {
             throw gouge::UsageError(fmt::format("--sides: {} is not supported (3-8, 10, 12, 15, 20, 30 or 60)", o.sides));
         if (o.shape == "polygon" && o.mu_r > 0.0)
             throw gouge::UsageError("--mu-r: rolling friction is for disks; polygons resist rolling by their shape");
+        if (o.pdf.alpha_from >= o.pdf.alpha_to)
+            throw gouge::UsageError("--pdf-alpha-from must be below --pdf-alpha-to");
+        if (o.pdf.beta_from >= o.pdf.beta_to) throw gouge::UsageError("--pdf-beta-from must be below --pdf-beta-to");
         if (cli.given("sides") && o.shape != "polygon") throw gouge::UsageError("--sides needs --shape polygon");
         c.validate();
     } catch (const gouge::UsageError& e) {

@@ -10,6 +10,7 @@ add_executable(gouge-tests
   geometry/test_polygon.cpp
   solver/test_dynamics.cpp
   analysis/test_analysis.cpp
+  analysis/test_microstructure.cpp
   scene/test_shear_cell.cpp
   static/test_concepts.cpp)
 target_link_libraries(gouge-tests PRIVATE gouge::gouge gouge_project_options Catch2::Catch2)

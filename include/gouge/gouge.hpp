@@ -1,7 +1,11 @@
 #pragma once
 // gouge: 2D granular mechanics by non-smooth contact dynamics (Moreau–Jean).
-// The umbrella header: everything a downstream program needs.
+// The umbrella header: everything a downstream program needs (the PNG writer,
+// gouge/io/png_network.hpp, needs cairo and is included on its own).
+#include "gouge/analysis/anisotropy.hpp"
+#include "gouge/analysis/contact_forces.hpp"
 #include "gouge/analysis/coordination.hpp"
+#include "gouge/analysis/force_pdf.hpp"
 #include "gouge/analysis/steady_state.hpp"
 #include "gouge/analysis/stress.hpp"
 #include "gouge/broadphase/all_pairs.hpp"
@@ -15,7 +19,9 @@
 #include "gouge/io/atomic_file.hpp"
 #include "gouge/io/command_line.hpp"
 #include "gouge/io/csv_writer.hpp"
+#include "gouge/io/network_picture.hpp"
 #include "gouge/io/svg_network.hpp"
+#include "gouge/io/vtk_writer.hpp"
 #include "gouge/law/concepts.hpp"
 #include "gouge/law/cone_projection.hpp"
 #include "gouge/law/coulomb.hpp"

@@ -1,11 +1,20 @@
 #pragma once
 // Coordination number z = 2 N_c / N_p over force-bearing contacts (r_n > 0),
-// with and without floating particles: those with fewer than two
-// force-bearing contacts (walls included), removed recursively, so that what
-// remains is the 2-core of the contact graph (physics.md §6). A pair with
-// several contact points (a side–side polygon contact) counts once.
+// with and without floating particles (physics.md §6). A particle floats when
+// it has fewer than two force-bearing contacts once the floating particles
+// are removed, recursively: the force-bearing network is the 2-core of the
+// contact graph (Seidman 1983), computed with Boost.Graph's core_numbers
+// (Batagelj & Zaversnik's O(E) algorithm). Each wall is one vertex of the
+// graph, anchored so that it never floats (it is tied into a triangle with two
+// ground vertices); a pair with several contact points (a side–side polygon
+// contact) is one edge.
+#include <algorithm>
 #include <cstdint>
+#include <utility>
 #include <vector>
+
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/core_numbers.hpp>
 
 #include "gouge/solver/contact_group.hpp"
 
@@ -18,49 +27,62 @@ struct Coordination {
     double floating_fraction = 0.0; ///< floating particles / N
 };
 
+/// An undirected edge of the contact graph.
+using ContactEdge = std::pair<std::uint32_t, std::uint32_t>;
+
 /// Force-bearing pairs (r_n > 0), each pair once: points of one pair are
 /// adjacent in the group, as the narrow phase emits them.
 template <ContactLaw P>
-std::vector<std::pair<std::uint32_t, std::uint32_t>> force_bearing_pairs(const ContactGroup<P>& pairs) {
-    std::vector<std::pair<std::uint32_t, std::uint32_t>> edge;
-    for (const auto& r : pairs.rows) {
+std::vector<ContactEdge> force_bearing_pairs(const ContactGroup<P>& pairs) {
+    std::vector<ContactEdge> edge;
+    for (std::size_t c = 0; c < pairs.size(); ++c) {
+        const auto& r = pairs.rows[c];
+        const bool same_pair = c > 0 && pairs.rows[c - 1].i == r.i && pairs.rows[c - 1].j == r.j;
         if (!(r.R[0] > 0.0)) continue;
-        if (!edge.empty() && edge.back() == std::make_pair(r.i, r.j)) continue;
+        if (same_pair && !edge.empty() && edge.back() == ContactEdge(r.i, r.j)) continue;
         edge.emplace_back(r.i, r.j);
     }
     return edge;
 }
 
-/// Floating particles (1) of N: fewer than two force-bearing contacts, a wall
-/// counting as one, removed recursively (peeling to the 2-core).
+/// Core number of every vertex of the simple graph with `vertices` vertices
+/// and the given edges (duplicates are ignored).
+inline std::vector<int> core_numbers_of(std::size_t vertices, std::vector<ContactEdge> edges) {
+    for (auto& e : edges)
+        if (e.first > e.second) std::swap(e.first, e.second);
+    std::sort(edges.begin(), edges.end());
+    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS>;
+    Graph g(edges.begin(), edges.end(), vertices);
+    std::vector<int> core(vertices, 0);
+    boost::core_numbers(g, boost::make_iterator_property_map(core.begin(), boost::get(boost::vertex_index, g)));
+    return core;
+}
+
+/// Floating particles (1) among N: outside the 2-core of the graph whose
+/// vertices are the particles and the walls (body indices N, N+1, ...) and
+/// whose edges are the force-bearing contacts.
 template <ContactLaw W>
-std::vector<char> floating_particles(std::size_t particles,
-                                     const std::vector<std::pair<std::uint32_t, std::uint32_t>>& edge,
+std::vector<char> floating_particles(std::size_t particles, const std::vector<ContactEdge>& pair_edges,
                                      const ContactGroup<W>& walls) {
-    std::vector<int> degree(particles, 0);
-    std::vector<std::vector<std::uint32_t>> adj(particles);
-    for (auto [i, j] : edge) {
-        ++degree[i];
-        ++degree[j];
-        adj[i].push_back(j);
-        adj[j].push_back(i);
+    std::vector<ContactEdge> edges = pair_edges;
+    std::uint32_t bodies = static_cast<std::uint32_t>(particles);
+    for (const auto& r : walls.rows) {
+        if (!(r.R[0] > 0.0)) continue;
+        edges.emplace_back(r.i, r.j);
+        bodies = std::max(bodies, r.j + 1);
     }
-    std::vector<int> wall_degree(particles, 0);
-    for (const auto& r : walls.rows)
-        if (r.R[0] > 0.0) wall_degree[r.i] = 1;
-    std::vector<char> removed(particles, 0);
-    std::vector<std::uint32_t> stack;
-    for (std::uint32_t i = 0; i < particles; ++i)
-        if (degree[i] + wall_degree[i] < 2) stack.push_back(i);
-    while (!stack.empty()) {
-        const std::uint32_t i = stack.back();
-        stack.pop_back();
-        if (removed[i]) continue;
-        removed[i] = 1;
-        for (std::uint32_t k : adj[i])
-            if (!removed[k] && --degree[k] + wall_degree[k] < 2) stack.push_back(k);
+    // ground: two anchors joined to each other and to every wall
+    const std::uint32_t g1 = bodies, g2 = bodies + 1;
+    edges.emplace_back(g1, g2);
+    for (std::uint32_t w = static_cast<std::uint32_t>(particles); w < bodies; ++w) {
+        edges.emplace_back(w, g1);
+        edges.emplace_back(w, g2);
     }
-    return removed;
+    const auto core = core_numbers_of(bodies + 2, std::move(edges));
+    std::vector<char> floating(particles, 0);
+    for (std::size_t i = 0; i < particles; ++i) floating[i] = core[i] < 2;
+    return floating;
 }
 
 /// Coordination from the pair contacts and the wall contacts of N particles.
