@@ -10,3 +10,7 @@ install(TARGETS gouge-shear RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 add_executable(gouge-rolling-work gouge_rolling_work.cpp)
 target_link_libraries(gouge-rolling-work PRIVATE gouge::gouge gouge_project_options)
 install(TARGETS gouge-rolling-work RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+add_executable(gouge-reproduce gouge_reproduce.cpp)
+target_link_libraries(gouge-reproduce PRIVATE gouge::gouge gouge_project_options nlohmann_json::nlohmann_json)
+install(TARGETS gouge-reproduce RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
