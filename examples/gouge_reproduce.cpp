@@ -418,6 +418,9 @@ int main(int argc, char** argv) {
             throw gouge::UsageError("--gouge-shear: " + o.shear_exe + " is not an executable program");
         cases = make_cases(o);
         if (cases.empty()) throw gouge::UsageError("no runs: both --mu-r and --sides are empty");
+    } catch (const gouge::UsageError& e) {
+        fmt::print(stderr, "gouge-reproduce: error: {}\n", e.what());
+        return 2;
     } catch (const gouge::Error& e) {
         fmt::print(stderr, "gouge-reproduce: error: {}\n", e.what());
         return 2;

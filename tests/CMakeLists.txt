@@ -30,3 +30,9 @@ if(TARGET gouge-rolling-work)
 endif()
 add_test(NAME package.consumer COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_BINARY_DIR}
          ${CMAKE_CURRENT_SOURCE_DIR}/consumer)
+if(TARGET gouge-reproduce)
+  add_test(NAME cli.reproduce_bad_options COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_reproduce_cli.sh
+           $<TARGET_FILE:gouge-reproduce>)
+  add_test(NAME reproduce.chain COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/reproduce_chain.sh
+           $<TARGET_FILE_DIR:gouge-reproduce> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/reproduce-chain)
+endif()

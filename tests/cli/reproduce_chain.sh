@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# The whole reproduction chain at a toy size: gouge-reproduce runs three cases
+# in parallel (with VTK output), skips them when run again, lists its commands,
+# collects; gouge-rolling-work gives the Fig. 1b data; scripts/plot draws every
+# figure; the outputs parse (CSV, JSON, VTK XML, PNG). The science is checked
+# by the documented runs (docs/reproduction.md), not here.
+set -euo pipefail
+bin="$1"; root="$2"; out="$3"
+rm -rf "$out"
+py=/usr/bin/python3
+common=(--out "$out" --particles 80 --strain 0.05 --seeds 1 --mu-r 0,0.05 --sides 8 --jobs 2
+        --shear-args "--vtk-every 50")
+"$bin/gouge-reproduce" "${common[@]}"
+again=$("$bin/gouge-reproduce" "${common[@]}")
+echo "$again" | grep -q "3 runs (3 already done, skipped)" || { echo "FAIL: a second run recomputed: $again"; exit 1; }
+n=$("$bin/gouge-reproduce" "${common[@]}" --list | grep -c "gouge-shear --particles 80")
+[ "$n" -eq 3 ] || { echo "FAIL: --list printed $n commands, expected 3"; exit 1; }
+"$bin/gouge-reproduce" "${common[@]}" --collect | grep -q "collected 3 of 3 runs"
+mkdir -p "$out/rolling"
+"$bin/gouge-rolling-work" --shape polygon --sides 5 --steps 2000 --csv "$out/rolling/pentagon.csv" >/dev/null
+"$py" "$root/scripts/plot" "$out"
+"$py" - "$out" <<'PY'
+import csv, json, math, os, sys
+import xml.etree.ElementTree as ET
+out = sys.argv[1]
+rows = list(csv.DictReader(open(os.path.join(out, "points.csv"))))
+assert len(rows) == 3, rows
+for r in rows:
+    for k in ("q_over_p", "solid_fraction", "a_c", "a_n", "a_t", "harmonic_q_over_p"):
+        assert math.isfinite(float(r[k])), (k, r[k])
+assert len(list(csv.DictReader(open(os.path.join(out, "results.csv"))))) == 3
+s = json.load(open(os.path.join(out, "cases", "polygons_ns08_seed1", "summary.json")))
+for k in ("a_c", "a_n", "a_t", "harmonic_q_over_p"):
+    assert math.isfinite(s["anisotropy"][k]["mean"]), k
+assert "alpha" in s["pdf"] and "beta" in s["pdf"] and "floating_fraction" in s
+for f in ("fig1b", "fig2a", "fig2b", "fig3", "fig5", "fig6"):
+    with open(os.path.join(out, "figures", f + ".png"), "rb") as png:
+        assert png.read(8) == b"\x89PNG\r\n\x1a\n", f
+vtk = os.path.join(out, "cases", "disks_mur0.05_seed1", "vtk")
+frames = ET.parse(os.path.join(vtk, "particles.pvd")).getroot().findall(".//DataSet")
+assert len(frames) >= 2, len(frames)
+for stem in ("particles", "contacts"):
+    root = ET.parse(os.path.join(vtk, f"{stem}_000001.vtp")).getroot()
+    piece = root.find(".//Piece")
+    points = int(piece.get("NumberOfPoints"))
+    cells = int(piece.get("NumberOfVerts")) + int(piece.get("NumberOfLines"))
+    for a in root.iter("DataArray"):
+        n, comp = len(a.text.split()), int(a.get("NumberOfComponents"))
+        parent = [p for p in root.iter() if a in list(p)][0].tag
+        want = {"PointData": points, "Points": points, "CellData": cells}.get(parent)
+        if want is not None:
+            assert n == want * comp, (stem, a.get("Name"), n, want, comp)
+print("chain ok:", len(rows), "points,", len(frames), "VTK frames")
+PY

@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Bad options of gouge-reproduce: a one-line error naming the problem, exit 2,
+# nothing started (no output directory).
+set -u
+exe="$1"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail=0
+expect_error() {  # expect_error "what it must mention" args...
+  local what="$1"; shift
+  local err rc
+  err=$("$exe" --out "$work/out" "$@" 2>&1 >/dev/null); rc=$?
+  if [ "$rc" -ne 2 ]; then echo "FAIL ($*): exit $rc, expected 2"; fail=1; return; fi
+  if [ "$(printf '%s\n' "$err" | wc -l)" -ne 1 ]; then echo "FAIL ($*): error is not one line: $err"; fail=1; return; fi
+  if ! printf '%s' "$err" | grep -q -- "$what"; then echo "FAIL ($*): '$err' does not name '$what'"; fail=1; return; fi
+  if [ -e "$work/out" ]; then echo "FAIL ($*): work started"; fail=1; return; fi
+  echo "ok   ($*): $err"
+}
+expect_error "mu-r: 'x' is not a number" --mu-r 0,x
+expect_error "mu-r: -0.1 is outside" --mu-r -0.1
+expect_error "sides: 9 is not supported" --sides 4,9
+expect_error "sides: 4.5 is not supported" --sides 4.5
+expect_error "no runs" --mu-r "" --sides ""
+expect_error "seeds" --seeds 0
+expect_error "particles" --particles 1
+expect_error "exclude each other" --list --collect
+expect_error "is not an executable" --gouge-shear /nonexistent/gouge-shear
+expect_error "unknown option --frobnicate" --frobnicate
+exit $fail
