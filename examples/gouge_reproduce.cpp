@@ -369,6 +369,9 @@ int run_all(const Options& o, const std::vector<Case>& cases) {
             fmt::print("[{}/{}] {} in {}: q/p {:.3f}, nu {:.4f}; elapsed {}, about {} left\n", finished, todo.size(),
                        c.name, duration(seconds), value_of(j, {"q_over_p"}).first,
                        value_of(j, {"solid_fraction"}).first, duration(elapsed), duration(eta));
+        } else if (stop_requested && rc == 130) {
+            fmt::print("[{}/{}] {} interrupted after {}; its partial results stay in {}/cases/{}\n", finished,
+                       todo.size(), c.name, duration(seconds), o.out, c.name);
         } else {
             ++failed;
             fmt::print("[{}/{}] {} FAILED (exit {}) after {}; see {}/cases/{}/log.txt\n", finished, todo.size(), c.name,
