@@ -14,3 +14,7 @@ install(TARGETS gouge-rolling-work RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 add_executable(gouge-reproduce gouge_reproduce.cpp)
 target_link_libraries(gouge-reproduce PRIVATE gouge::gouge gouge_project_options nlohmann_json::nlohmann_json)
 install(TARGETS gouge-reproduce RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+add_executable(gouge-fc2d gouge_fc2d.cpp)
+target_link_libraries(gouge-fc2d PRIVATE gouge::gouge gouge_project_options nlohmann_json::nlohmann_json)
+install(TARGETS gouge-fc2d RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

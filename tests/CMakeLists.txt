@@ -9,11 +9,13 @@ add_executable(gouge-tests
   geometry/test_geometry.cpp
   geometry/test_polygon.cpp
   solver/test_dynamics.cpp
+  solver/test_fc2d.cpp
   analysis/test_analysis.cpp
   analysis/test_microstructure.cpp
   scene/test_shear_cell.cpp
   static/test_concepts.cpp)
 target_link_libraries(gouge-tests PRIVATE gouge::gouge gouge_project_options Catch2::Catch2)
+target_compile_definitions(gouge-tests PRIVATE GOUGE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 catch_discover_tests(gouge-tests)
 
 if(TARGET gouge-shear)

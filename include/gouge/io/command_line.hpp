@@ -88,7 +88,13 @@ public:
                 print_help(out);
                 return false;
             }
-            if (a.rfind("--", 0) != 0) throw UsageError("unexpected argument '" + a + "' (options start with --)");
+            if (a.rfind("--", 0) != 0) {
+                if (positional_ == nullptr || positional_given_)
+                    throw UsageError("unexpected argument '" + a + "' (options start with --)");
+                *positional_ = a;
+                positional_given_ = true;
+                continue;
+            }
             std::string name = a.substr(2), value;
             const auto eq = name.find('=');
             const bool inline_value = eq != std::string::npos;
@@ -114,12 +120,21 @@ public:
         return true;
     }
 
+    /// One positional argument (a file name, say), shown as NAME in the usage.
+    CommandLine& positional(const std::string& name, std::string& target) {
+        positional_ = &target;
+        positional_name_ = name;
+        return *this;
+    }
+    /// Whether the positional argument was given.
+    [[nodiscard]] bool positional_given() const { return positional_given_; }
+
     /// Whether option `name` was given on the command line.
     [[nodiscard]] bool given(const std::string& name) const { return seen_.count(name) > 0; }
 
     /// Prints usage and every option with its default.
     void print_help(std::ostream& out) const {
-        out << "usage: " << program_ << " [options]\n" << summary_ << "\n\noptions:\n";
+        out << "usage: " << program_ << (positional_ ? " " + positional_name_ : std::string()) << " [options]\n" << summary_ << "\n\noptions:\n";
         for (const auto& h : help_) {
             std::string left = "  --" + h.name + (h.def.empty() && flags_.count(h.name) ? "" : " V");
             if (left.size() < 28) left.resize(28, ' ');
@@ -150,6 +165,9 @@ private:
     std::map<std::string, bool*> flags_;
     std::map<std::string, bool> seen_;
     std::vector<Help> help_;
+    std::string* positional_ = nullptr;
+    std::string positional_name_;
+    bool positional_given_ = false;
 };
 
 }  // namespace gouge

@@ -1,0 +1,66 @@
+// gouge-fc2d: solves one 2D frictional contact problem of Siconos's text
+// format (../shared/data/siconos-fc2d) and prints, as one JSON line,
+//   {"file", "contacts", "solver", "iterations", "seconds", "error",
+//    "relative_error", "converged", "message"}
+// with "error" measured as Siconos's fc2d_compute_error does (natural-map
+// error over ‖q‖). --out writes r then u, one value a line, in the file's order.
+// Exit status: 0 converged, 1 not converged (said on stderr, the best iterate
+// is still written), 2 bad options or a malformed file.
+#include <fstream>
+#include <iostream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "gouge/io/atomic_file.hpp"
+#include "gouge/io/command_line.hpp"
+#include "gouge/io/fc2d_problem.hpp"
+#include "gouge/solver/fc2d_solvers.hpp"
+
+int main(int argc, char** argv) {
+    std::string file, solver = "nlgs-newton", out;
+    gouge::Fc2dSettings s;
+    long long max_iter = s.max_iterations;
+    gouge::CommandLine cli("gouge-fc2d", "Solves a 2D frictional contact problem (Siconos text format) and prints JSON.");
+    cli.positional("FILE", file)
+        .option("solver", solver, "nlgs (Gauss-Seidel) or nlgs-newton (then active-set Newton)", {"nlgs", "nlgs-newton"})
+        .option("tol", s.tolerance, "tolerance on the natural-map error / |q|", 1e-300, 1.0)
+        .option("max-iter", max_iter, "iteration cap (sweeps)", 1, 1000000000LL)
+        .option("out", out, "write the solution: r then u, one value a line");
+    gouge::Fc2dProblem p;
+    try {
+        if (!cli.parse(argc, argv, std::cout)) return 0;
+        if (!cli.positional_given()) throw gouge::UsageError("no problem file given (usage: gouge-fc2d FILE [options])");
+        s.max_iterations = static_cast<long>(max_iter);
+        p = gouge::read_fc2d(file);
+    } catch (const std::exception& e) {
+        fmt::print(stderr, "gouge-fc2d: error: {}\n", e.what());
+        return 2;
+    }
+    try {
+        Eigen::VectorXd r;
+        const gouge::Fc2dReport rep = solver == "nlgs" ? gouge::solve_fc2d<gouge::Fc2dNlgs>(p, r, s)
+                                                       : gouge::solve_fc2d<gouge::Fc2dActiveSetNewton>(p, r, s);
+        if (!out.empty()) {
+            const Eigen::VectorXd u = p.W * r + p.q;
+            std::string text;
+            for (int k = 0; k < r.size(); ++k) text += fmt::format("{:.17g}\n", r[k]);
+            for (int k = 0; k < u.size(); ++k) text += fmt::format("{:.17g}\n", u[k]);
+            gouge::write_file_atomically(out, text);
+        }
+        nlohmann::json j{{"file", file},          {"contacts", p.contacts},
+                         {"solver", rep.solver},  {"iterations", rep.iterations},
+                         {"seconds", rep.seconds}, {"error", rep.error},
+                         {"relative_error", rep.relative_error}, {"converged", rep.converged},
+                         {"q_norm", p.q.norm()},  {"message", rep.message}};
+        fmt::print("{}\n", j.dump());
+        if (!rep.converged) {
+            fmt::print(stderr, "gouge-fc2d: {}: {}\n", file, rep.message);
+            return 1;
+        }
+        return 0;
+    } catch (const std::exception& e) {
+        fmt::print(stderr, "gouge-fc2d: error: {}: {}\n", file, e.what());
+        return 3;
+    }
+}
