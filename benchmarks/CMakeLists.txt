@@ -1,3 +1,16 @@
 # Benchmarks: their own executables; results are committed as CSV under results/.
 add_executable(gouge-bench-shear-step bench_shear_step.cpp)
 target_link_libraries(gouge-bench-shear-step PRIVATE gouge::gouge gouge_project_options)
+
+# fc2d solvers; against Siconos's fc2d_nsgs where Debian's libsiconos-numerics-dev is installed
+add_executable(gouge-bench-fc2d bench_fc2d.cpp)
+target_link_libraries(gouge-bench-fc2d PRIVATE gouge::gouge gouge_project_options)
+# (Debian's siconos-config.cmake wants /usr/bin/siconos from another package: find the library directly)
+find_library(SICONOS_NUMERICS_LIBRARY siconos_numerics)
+find_path(SICONOS_NUMERICS_INCLUDE fc2d_Solvers.h PATH_SUFFIXES siconos/numerics)
+if(SICONOS_NUMERICS_LIBRARY AND SICONOS_NUMERICS_INCLUDE)
+  message(STATUS "gouge-bench-fc2d: with Siconos (${SICONOS_NUMERICS_LIBRARY})")
+  target_include_directories(gouge-bench-fc2d SYSTEM PRIVATE ${SICONOS_NUMERICS_INCLUDE} ${SICONOS_NUMERICS_INCLUDE}/..)
+  target_link_libraries(gouge-bench-fc2d PRIVATE ${SICONOS_NUMERICS_LIBRARY})
+  target_compile_definitions(gouge-bench-fc2d PRIVATE GOUGE_HAVE_SICONOS)
+endif()

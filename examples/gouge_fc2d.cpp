@@ -48,14 +48,23 @@ int main(int argc, char** argv) {
             for (int k = 0; k < u.size(); ++k) text += fmt::format("{:.17g}\n", u[k]);
             gouge::write_file_atomically(out, text);
         }
+        const gouge::Fc2dDiagnosis diag = gouge::diagnose_fc2d(p);
+        std::string why;
+        if (!rep.converged && diag.negative_eigenvalues > 0)
+            why = fmt::format("; W is not positive semi-definite ({} negative eigenvalues of its symmetric part), so the "
+                              "problem is not monotone and may have no solution this close",
+                              diag.negative_eigenvalues);
+        else if (!rep.converged && diag.asymmetry > 1e-12)
+            why = fmt::format("; W is not symmetric (asymmetry {:.2g})", diag.asymmetry);
         nlohmann::json j{{"file", file},          {"contacts", p.contacts},
                          {"solver", rep.solver},  {"iterations", rep.iterations},
                          {"seconds", rep.seconds}, {"error", rep.error},
                          {"relative_error", rep.relative_error}, {"converged", rep.converged},
-                         {"q_norm", p.q.norm()},  {"message", rep.message}};
+                         {"q_norm", p.q.norm()},  {"message", rep.message + why},
+                         {"W_asymmetry", diag.asymmetry}, {"W_negative_eigenvalues", diag.negative_eigenvalues}};
         fmt::print("{}\n", j.dump());
         if (!rep.converged) {
-            fmt::print(stderr, "gouge-fc2d: {}: {}\n", file, rep.message);
+            fmt::print(stderr, "gouge-fc2d: {}: {}{}\n", file, rep.message, why);
             return 1;
         }
         return 0;

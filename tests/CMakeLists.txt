@@ -38,3 +38,7 @@ if(TARGET gouge-reproduce)
   add_test(NAME reproduce.chain COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/reproduce_chain.sh
            $<TARGET_FILE_DIR:gouge-reproduce> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/reproduce-chain)
 endif()
+if(TARGET gouge-fc2d)
+  add_test(NAME cli.fc2d COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_fc2d_cli.sh $<TARGET_FILE:gouge-fc2d>
+           ${CMAKE_CURRENT_SOURCE_DIR}/data/siconos-fc2d)
+endif()

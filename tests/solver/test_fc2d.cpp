@@ -198,3 +198,11 @@ TEST_CASE("fc2d solvers equal an enumeration of all contact statuses on the smal
         CHECK(nearest < 1e-6);
     }
 }
+
+TEST_CASE("fc2d diagnosis: the rounded granular W are indefinite, the slider-crank W is not symmetric", "[fc2d]") {
+    const auto wall = diagnose_fc2d(read_fc2d(data_dir / "fc2d_granularflowonwall_02020_00213.dat"));
+    CHECK(wall.negative_eigenvalues > 0);
+    CHECK(wall.asymmetry == 0.0);
+    CHECK(diagnose_fc2d(read_fc2d(data_dir / "fc2d_granularflowonwall_00667_00000.dat")).negative_eigenvalues == 0);
+    CHECK(diagnose_fc2d(read_fc2d(data_dir / "FC2D_SliderCrankLagrangian00000.dat")).asymmetry > 1e-8);
+}

@@ -24,6 +24,7 @@
 // error, so a problem with ‖q‖ ~ 1e-19 is solved to the same relative
 // accuracy as any other.
 #include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
 
 #include <algorithm>
@@ -139,6 +140,38 @@ inline void nlgs_sweep(const Fc2dProblem& p, const Eigen::VectorXd& q, Eigen::Ve
 }
 
 }  // namespace fc2d
+
+/// What makes a problem hard: a W that is not symmetric, or whose symmetric
+/// part is not positive semi-definite (then the problem is not monotone and
+/// no solver is sure to converge). Inertia by Sylvester's law from a sparse
+/// LDLᵀ factorisation of (W + Wᵀ)/2.
+struct Fc2dDiagnosis {
+    double asymmetry = 0.0;       ///< ‖W − Wᵀ‖ / ‖W‖
+    int negative_eigenvalues = 0; ///< of (W + Wᵀ)/2 (−1: the factorisation failed)
+    int zero_pivots = 0;          ///< pivots below 1e-12 ‖W‖ (singular directions)
+};
+
+/// Diagnoses a problem's matrix.
+inline Fc2dDiagnosis diagnose_fc2d(const Fc2dProblem& p) {
+    Fc2dDiagnosis d;
+    const Eigen::SparseMatrix<double> W = p.W, Wt = W.transpose();
+    const double norm = W.norm();
+    d.asymmetry = norm > 0.0 ? (W - Wt).norm() / norm : 0.0;
+    const Eigen::SparseMatrix<double> S = 0.5 * (W + Wt);
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(S);
+    if (ldlt.info() != Eigen::Success) {
+        d.negative_eigenvalues = -1;
+        return d;
+    }
+    const Eigen::VectorXd D = ldlt.vectorD();
+    for (int k = 0; k < D.size(); ++k) {
+        if (std::abs(D[k]) <= 1e-12 * norm)
+            ++d.zero_pivots;
+        else if (D[k] < 0.0)
+            ++d.negative_eigenvalues;
+    }
+    return d;
+}
 
 /// Nonlinear Gauss–Seidel with exact local solves.
 struct Fc2dNlgs {
