@@ -14,3 +14,11 @@ if(SICONOS_NUMERICS_LIBRARY AND SICONOS_NUMERICS_INCLUDE)
   target_link_libraries(gouge-bench-fc2d PRIVATE ${SICONOS_NUMERICS_LIBRARY})
   target_compile_definitions(gouge-bench-fc2d PRIVATE GOUGE_HAVE_SICONOS)
 endif()
+
+# side by side with Box2D 2.4 where Debian's libbox2d-dev is installed
+find_package(box2d 2.4 QUIET CONFIG)
+if(TARGET box2d::box2d)
+  message(STATUS "gouge-bench-box2d: with Box2D ${box2d_VERSION}")
+  add_executable(gouge-bench-box2d bench_box2d.cpp)
+  target_link_libraries(gouge-bench-box2d PRIVATE gouge::gouge gouge_project_options box2d::box2d)
+endif()
