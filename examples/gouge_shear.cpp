@@ -26,6 +26,7 @@ struct Options {
     std::string shape = "disk";
     int sides = 6;
     long vtk_every = 0;
+    gouge::GuardSettings guard;
     gouge::ForcePdfFitSettings pdf;
     std::string out = "gouge-shear-out";
     bool quiet = false;
@@ -159,7 +160,7 @@ int run(const Options& o, Law law) {
     };
     try {
         cell.shear_to(s.strain, [] { return !stop_requested; }, solver_statistics, time_series, snapshots,
-                      progress);
+                      progress, gouge::RunGuard(o.guard));
         if (stop_requested) {
             status = "interrupted";
             message = "stopped by a signal";
@@ -349,6 +350,11 @@ int main(int argc, char** argv) {
         .option("shape", o.shape, "particle shape", {"disk", "polygon"})
         .option("sides", o.sides, "sides of the polygons: 3-8, 10, 12, 15, 20, 30 or 60", 3, 60)
         .option("out", o.out, "output directory")
+        .option("max-overlap", o.guard.max_overlap, "stop when an overlap exceeds this (in d; 0: never)", 0.0, 1e6)
+        .option("max-unconverged-steps", o.guard.max_unconverged_steps,
+                "stop after this many consecutive steps at the iteration cap (0: never)", 0, 1000000000)
+        .option("escape-margin", o.guard.escape_margin,
+                "stop when a centre is this far beyond a wall (in d; 0: never)", 0.0, 1e6)
         .option("vtk-every", o.vtk_every, "write VTK snapshots every K steps (0: none)", 0, 1000000000)
         .option("pdf-alpha-from", o.pdf.alpha_from, "force PDF: power-law fit range start (f/<f>)", 1e-6, 1.0)
         .option("pdf-alpha-to", o.pdf.alpha_to, "force PDF: power-law fit range end", 1e-6, 1.0)

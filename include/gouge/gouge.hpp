@@ -29,6 +29,7 @@
 #include "gouge/law/rolling_friction.hpp"
 #include "gouge/law/rough_wall.hpp"
 #include "gouge/scene/packing.hpp"
+#include "gouge/scene/run_guard.hpp"
 #include "gouge/scene/shear_cell.hpp"
 #include "gouge/scene/size_distribution.hpp"
 #include "gouge/shape/concepts.hpp"

@@ -30,5 +30,23 @@ expect_error "sides" --shape polygon --sides 2
 expect_error "needs --shape polygon" --sides 6
 expect_error "rolling friction is for disks" --shape polygon --sides 6 --mu-r 0.1
 expect_error "not one of" --shape ellipse
+expect_error "max-overlap" --max-overlap -1
+expect_error "max-unconverged-steps" --max-unconverged-steps -3
 "$exe" --help | grep -q -- "--mu-r" || { echo "FAIL: --help lists no --mu-r"; fail=1; }
+
+# failures detected while running: exit 3, the step, the quantity and the bound named, results kept
+expect_failure() {  # expect_failure "what" args...
+  local what="$1"; shift
+  rm -rf "$work/run"
+  local err rc
+  err=$("$exe" --particles 60 --strain 0.02 --quiet --out "$work/run" "$@" 2>&1 >/dev/null); rc=$?
+  if [ "$rc" -ne 3 ]; then echo "FAIL ($*): exit $rc, expected 3"; fail=1; return; fi
+  if ! printf '%s' "$err" | grep -q -- "$what"; then echo "FAIL ($*): '$err' does not name '$what'"; fail=1; return; fi
+  if ! grep -q '"status": "failed"' "$work/run/summary.json"; then echo "FAIL ($*): no failed summary"; fail=1; return; fi
+  if [ "$(wc -l < "$work/run/timeseries.csv")" -lt 2 ]; then echo "FAIL ($*): the time series was lost"; fail=1; return; fi
+  echo "ok   ($*): $err"
+}
+expect_failure "step 1: the largest overlap is .* beyond the bound 1e-09 d (--max-overlap)" --max-overlap 1e-9
+expect_failure "step 4: the solver hit its iteration cap on 4 consecutive steps" --max-iter 1 --max-overlap 0 \
+  --max-unconverged-steps 4
 exit $fail

@@ -1,0 +1,74 @@
+#pragma once
+// Failure detection during a run: an observer for ShearCell::shear_to that
+// stops the run, by throwing gouge::Error with the step, the quantity and its
+// bound, as soon as
+//   - a stress, a position or a velocity is NaN or infinite;
+//   - the largest overlap exceeds `max_overlap` (in units of d);
+//   - the solver has hit its iteration cap on `max_unconverged_steps`
+//     consecutive steps;
+//   - a particle has left the cell (its centre below the bottom wall or above
+//     the top one by more than `escape_margin`).
+// The program that catches it keeps every result written up to that step.
+#include <cmath>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "gouge/core/error.hpp"
+#include "gouge/scene/shear_cell.hpp"
+
+namespace gouge {
+
+/// Bounds of the failure checks (0 disables a check).
+struct GuardSettings {
+    double max_overlap = 0.1;          ///< largest overlap / d
+    long max_unconverged_steps = 2000; ///< consecutive steps at the iteration cap
+    double escape_margin = 1.0;        ///< how far (in d) beyond a wall a centre may be
+};
+
+/// The checks, called after every step.
+class RunGuard {
+public:
+    explicit RunGuard(GuardSettings s = {}) : s_(s) {
+        require(s_.max_overlap >= 0.0 && s_.max_unconverged_steps >= 0 && s_.escape_margin >= 0.0,
+                "run guard: the bounds must be >= 0");
+    }
+
+    template <class Cell>
+    void operator()(const CellSample& c, const Cell& cell) {
+        ++step_;
+        const auto& r = c.report;
+        if (!std::isfinite(c.inv.p) || !std::isfinite(c.inv.q) || !std::isfinite(c.thickness))
+            fail(fmt::format("the stress or the thickness is not finite (p = {}, q = {}, H = {})", c.inv.p, c.inv.q,
+                             c.thickness));
+        if (s_.max_overlap > 0.0 && r.max_overlap > s_.max_overlap)
+            fail(fmt::format("the largest overlap is {:.4g} d, beyond the bound {:.4g} d (--max-overlap)",
+                             r.max_overlap, s_.max_overlap));
+        unconverged_ = r.solve.converged ? 0 : unconverged_ + 1;
+        if (s_.max_unconverged_steps > 0 && unconverged_ >= s_.max_unconverged_steps)
+            fail(fmt::format("the solver hit its iteration cap on {} consecutive steps (bound {}, "
+                             "--max-unconverged-steps; last quad norm {:.3g})",
+                             unconverged_, s_.max_unconverged_steps, r.solve.quad));
+        const auto& sys = cell.system();
+        const double y0 = sys.wall[0].y - s_.escape_margin, y1 = sys.wall[1].y + s_.escape_margin;
+        for (std::size_t i = 0; i < sys.particle_count(); ++i) {
+            const auto& p = sys.pose[i];
+            const auto& m = sys.motion[i];
+            if (!std::isfinite(p.x.x()) || !std::isfinite(p.x.y()) || !std::isfinite(p.theta) || !std::isfinite(m.vx) ||
+                !std::isfinite(m.vy) || !std::isfinite(m.w))
+                fail(fmt::format("particle {} has a non-finite position or velocity", i));
+            if (s_.escape_margin > 0.0 && (p.x.y() < y0 || p.x.y() > y1))
+                fail(fmt::format("particle {} left the cell (y = {:.4g}, walls at {:.4g} and {:.4g}, margin {} d)", i,
+                                 p.x.y(), sys.wall[0].y, sys.wall[1].y, s_.escape_margin));
+        }
+    }
+
+private:
+    [[noreturn]] void fail(const std::string& what) const {
+        throw Error(fmt::format("step {}: {}", step_, what));
+    }
+    GuardSettings s_;
+    long step_ = 0, unconverged_ = 0;
+};
+
+}  // namespace gouge
