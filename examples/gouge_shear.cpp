@@ -6,7 +6,9 @@
 #include <chrono>
 #include <csignal>
 #include <filesystem>
+#include <array>
 #include <iostream>
+#include <map>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -26,6 +28,9 @@ struct Options {
     std::string shape = "disk";
     int sides = 6;
     long vtk_every = 0;
+    long checkpoint_every = 2000;
+    long stop_after_steps = 0;
+    bool resume = false;
     gouge::GuardSettings guard;
     gouge::ForcePdfFitSettings pdf;
     std::string out = "gouge-shear-out";
@@ -45,11 +50,74 @@ std::string shape_name() {
         return fmt::format("{}-gons", S::sides);
 }
 
+/// Everything a run accumulates besides the cell: written into checkpoints so
+/// that a resumed run ends with the same summary and time series.
+struct RunState {
+    long step = 0;
+    int compaction_steps = 0;
+    double step_seconds = 0.0, sum_iter = 0.0, sum_contacts = 0.0, max_overlap = 0.0, next_report = 0.0;
+    double wall_seconds = 0.0;  // of earlier sessions of a resumed run
+    std::array<double, 4> stage{0, 0, 0, 0};
+    std::uint64_t updates = 0, converged = 0, side_side = 0;
+    std::map<std::string, std::vector<double>> series;  // sampled quantities of the summary
+    std::vector<float> pdf;
+    std::vector<double> vtk_times;
+    std::string csv;
+
+    template <class A>
+    void save(A& a) const {
+        a.put(step), a.put(compaction_steps), a.put(step_seconds), a.put(sum_iter), a.put(sum_contacts);
+        a.put(max_overlap), a.put(next_report), a.put(wall_seconds), a.put(stage), a.put(updates), a.put(converged);
+        a.put(side_side);
+        a.put(static_cast<std::uint64_t>(series.size()));
+        for (const auto& [k, v] : series) a.put(k), a.put(v);
+        a.put(pdf), a.put(vtk_times), a.put(csv);
+    }
+    template <class A>
+    void load(A& a) {
+        a.get(step), a.get(compaction_steps), a.get(step_seconds), a.get(sum_iter), a.get(sum_contacts);
+        a.get(max_overlap), a.get(next_report), a.get(wall_seconds), a.get(stage), a.get(updates), a.get(converged);
+        a.get(side_side);
+        std::uint64_t n = 0;
+        a.get(n);
+        series.clear();
+        for (std::uint64_t k = 0; k < n; ++k) {
+            std::string key;
+            std::vector<double> v;
+            a.get(key), a.get(v);
+            series[key] = std::move(v);
+        }
+        a.get(pdf), a.get(vtk_times), a.get(csv);
+    }
+};
+
+constexpr std::uint64_t checkpoint_magic = 0x31544b4345484347ull;  // "GCHECKT1"
+constexpr std::uint32_t checkpoint_version = 1;
+
+/// The options that decide the trajectory and its sampling: a resumed run must
+/// be given the same.
+nlohmann::json trajectory_settings(const Options& o) {
+    const auto& c = o.cell;
+    return {{"particles", c.particles}, {"dmin", c.d_min}, {"dmax", c.d_max}, {"width", c.width},
+            {"pressure", c.pressure}, {"inertial-number", c.inertial_number}, {"strain", c.strain},
+            {"strain-per-step", c.strain_per_step}, {"dt", c.dt}, {"theta", c.theta},
+            {"restore-penetration", c.restore_penetration}, {"alert", c.alert}, {"tol", c.tolerance},
+            {"max-iter", c.max_iterations}, {"wall-mass", c.wall_mass}, {"seed", c.seed}, {"mu-s", o.mu_s},
+            {"mu-r", o.mu_r}, {"shape", o.shape}, {"sides", o.sides}, {"vtk-every", o.vtk_every},
+            {"threads", o.threads}, {"version", gouge::version_string}};
+}
+
 template <class S, class Law>
 int run(const Options& o, Law law) {
     namespace fs = std::filesystem;
     using clock = std::chrono::steady_clock;
     const fs::path dir(o.out);
+    const fs::path checkpoint = dir / "checkpoint.bin";
+    if (o.resume && !fs::exists(checkpoint)) {
+        fmt::print(stderr, "gouge-shear: error: --resume: no checkpoint in {} (run without --resume to start afresh)\n",
+                   dir.string());
+        return 2;
+    }
     fs::create_directories(dir);
     gouge::ShearCell<S, Law> cell(o.cell, law);
     const auto& s = cell.settings();
@@ -59,15 +127,39 @@ int run(const Options& o, Law law) {
     fmt::print("time step {:.4g}, shear rate {:.4g}, target I = {:.3g}, strain {}, tol {:.4g}, cap {}\n", cell.dt(),
                cell.shear_rate(), s.inertial_number, s.strain, s.tolerance, s.max_iterations);
     const auto t_start = clock::now();
-    const int compaction_steps = cell.compact([&](int k, double H) {
-        if (!o.quiet) fmt::print("  compacting: step {:6d}  thickness {:.3f}  nu {:.4f}\n", k, H, cell.solid_fraction());
-        std::fflush(stdout);
-    });
-    fmt::print("compacted in {} steps ({}): nu = {:.4f}, H = {:.3f} d\n", compaction_steps,
-               cell.compacted() ? "at rest" : "step cap reached", cell.solid_fraction(), cell.thickness());
-    if (!cell.compacted()) fmt::print("warning: the packing did not come to rest within the compaction cap\n");
-
-    cell.start_shear();
+    RunState st;
+    const nlohmann::json fingerprint = trajectory_settings(o);
+    if (o.resume) {
+        try {
+            gouge::ArchiveReader a(checkpoint, checkpoint_magic, checkpoint_version);
+            std::string saved;
+            a.get(saved);
+            const auto then = nlohmann::json::parse(saved);
+            for (const auto& [key, value] : fingerprint.items())
+                if (!then.contains(key) || then[key] != value)
+                    throw gouge::UsageError(fmt::format("--resume: the checkpoint was written with --{} {}, not {}", key,
+                                                        then.contains(key) ? then[key].dump() : "(unset)", value.dump()));
+            cell.load(a);
+            st.load(a);
+            a.finish();
+        } catch (const gouge::UsageError& e) {
+            fmt::print(stderr, "gouge-shear: error: {}\n", e.what());
+            return 2;
+        } catch (const std::exception& e) {
+            fmt::print(stderr, "gouge-shear: error: --resume: {}\n", e.what());
+            return 2;
+        }
+        fmt::print("resumed from {} at step {} (strain {:.4f})\n", checkpoint.string(), st.step, cell.strain());
+    } else {
+        st.compaction_steps = cell.compact([&](int k, double H) {
+            if (!o.quiet) fmt::print("  compacting: step {:6d}  thickness {:.3f}  nu {:.4f}\n", k, H, cell.solid_fraction());
+            std::fflush(stdout);
+        });
+        fmt::print("compacted in {} steps ({}): nu = {:.4f}, H = {:.3f} d\n", st.compaction_steps,
+                   cell.compacted() ? "at rest" : "step cap reached", cell.solid_fraction(), cell.thickness());
+        if (!cell.compacted()) fmt::print("warning: the packing did not come to rest within the compaction cap\n");
+        cell.start_shear();
+    }
     const double dt = cell.dt();
     const long total_steps = static_cast<long>(std::ceil(s.strain / (cell.shear_rate() * dt)));
     const long sample_every = std::max(1L, total_steps / 4000);
@@ -78,63 +170,75 @@ int run(const Options& o, Law law) {
                           "converged", "quad", "maxm", "natural_map_error", "natural_map_error_walls", "contacts", "active_contacts",
                           "max_overlap", "inertial_number", "a_c", "a_n", "a_t", "theta_c", "theta_n",
                           "theta_t", "harmonic_q_over_p", "a_c_fit", "a_n_fit", "a_t_fit", "mean_normal_force"});
-    std::size_t side_side = 0;
-    std::vector<double> strain, qp, nu, z, zb, fl, syy, sxy, wsyy, wsxy, asym, angle, inum, err;
-    std::vector<double> ac, an, at, thc, harm, ac_fit, an_fit, at_fit, harm_fit;
     gouge::ForcePdf pdf;
     std::optional<gouge::VtkSeries> vtk;
     if (o.vtk_every > 0) vtk.emplace(dir / "vtk");
-    double step_seconds = 0.0, sum_iter = 0.0, sum_contacts = 0.0, max_overlap = 0.0;
-    double stage[4] = {0, 0, 0, 0};
-    std::size_t updates = 0, converged = 0;
-    long step = 0;
+    if (o.resume) {
+        csv.restore(st.csv);
+        pdf.restore(st.pdf);
+        if (vtk) vtk->restore(st.vtk_times);
+    }
+    auto& series = st.series;
     std::string status = "completed", message;
     const auto t_shear = clock::now();
-    double next_report = 0.0;
+    const long step_at_start = st.step;
+    auto write_checkpoint = [&] {
+        st.csv = csv.text();
+        st.pdf = pdf.values();
+        if (vtk) st.vtk_times = vtk->times();
+        const double before = st.wall_seconds;
+        st.wall_seconds += std::chrono::duration<double>(clock::now() - t_start).count();
+        gouge::ArchiveWriter a;
+        a.put(fingerprint.dump());
+        cell.save(a);
+        st.save(a);
+        a.save(checkpoint, checkpoint_magic, checkpoint_version);
+        st.wall_seconds = before;
+    };
     // the run's observers, called after every step: solver statistics,
-    // the recorded time series, progress lines
+    // the recorded time series, snapshots, progress lines, checkpoints, failure checks
     auto solver_statistics = [&](const gouge::CellSample& c, const auto&) {
         const auto& r = c.report;
-        ++step;
-        step_seconds += r.seconds_detect + r.seconds_build + r.seconds_solve + r.seconds_integrate;
-        stage[0] += r.seconds_detect;
-        stage[1] += r.seconds_build;
-        stage[2] += r.seconds_solve;
-        stage[3] += r.seconds_integrate;
-        updates += r.solve.updates;
-        converged += r.solve.converged;
-        sum_iter += r.solve.iterations;
-        sum_contacts += static_cast<double>(r.pair_contacts + r.wall_contacts);
-        side_side += r.side_side_pairs;
-        max_overlap = std::max(max_overlap, r.max_overlap);
+        ++st.step;
+        st.step_seconds += r.seconds_detect + r.seconds_build + r.seconds_solve + r.seconds_integrate;
+        st.stage[0] += r.seconds_detect;
+        st.stage[1] += r.seconds_build;
+        st.stage[2] += r.seconds_solve;
+        st.stage[3] += r.seconds_integrate;
+        st.updates += r.solve.updates;
+        st.converged += r.solve.converged;
+        st.sum_iter += r.solve.iterations;
+        st.sum_contacts += static_cast<double>(r.pair_contacts + r.wall_contacts);
+        st.side_side += r.side_side_pairs;
+        st.max_overlap = std::max(st.max_overlap, r.max_overlap);
     };
     auto time_series = [&](const gouge::CellSample& c, const auto&) {
-        if (step % sample_every != 0) return;
+        if (st.step % sample_every != 0) return;
         const auto& r = c.report;
-        strain.push_back(c.strain);
-        qp.push_back(c.inv.q_over_p);
-        nu.push_back(c.solid_fraction);
-        z.push_back(c.z.z);
-        zb.push_back(c.z.z_backbone);
-        fl.push_back(c.z.floating_fraction);
-        syy.push_back(c.stress.yy);
-        sxy.push_back(c.stress.xy);
-        wsyy.push_back(c.wall_syy);
-        wsxy.push_back(c.wall_sxy);
-        asym.push_back(c.inv.asymmetry);
-        angle.push_back(c.inv.angle);
-        inum.push_back(c.inertial_number);
-        err.push_back(r.natural_map_error);
+        series["strain"].push_back(c.strain);
+        series["qp"].push_back(c.inv.q_over_p);
+        series["nu"].push_back(c.solid_fraction);
+        series["z"].push_back(c.z.z);
+        series["zb"].push_back(c.z.z_backbone);
+        series["fl"].push_back(c.z.floating_fraction);
+        series["syy"].push_back(c.stress.yy);
+        series["sxy"].push_back(c.stress.xy);
+        series["wsyy"].push_back(c.wall_syy);
+        series["wsxy"].push_back(c.wall_sxy);
+        series["asym"].push_back(c.inv.asymmetry);
+        series["angle"].push_back(c.inv.angle);
+        series["inum"].push_back(c.inertial_number);
+        series["err"].push_back(r.natural_map_error);
         // microstructure: anisotropies both ways, and the forces of the PDF over the last half
         const auto forces = gouge::pair_forces(cell.stepper().pair_contacts(), dt);
         const auto a = gouge::anisotropy_from_tensors(forces);
         const auto af = gouge::anisotropy_from_histograms(forces);
-        ac.push_back(a.a_c), an.push_back(a.a_n), at.push_back(a.a_t), thc.push_back(a.theta_c);
-        harm.push_back(a.harmonic_q_over_p());
-        ac_fit.push_back(af.a_c), an_fit.push_back(af.a_n), at_fit.push_back(af.a_t);
-        harm_fit.push_back(af.harmonic_q_over_p());
+        series["ac"].push_back(a.a_c), series["an"].push_back(a.a_n), series["at"].push_back(a.a_t), series["thc"].push_back(a.theta_c);
+        series["harm"].push_back(a.harmonic_q_over_p());
+        series["ac_fit"].push_back(af.a_c), series["an_fit"].push_back(af.a_n), series["at_fit"].push_back(af.a_t);
+        series["harm_fit"].push_back(af.harmonic_q_over_p());
         if (c.strain >= 0.5 * s.strain) pdf.add(forces);
-        csv.row({double(step), c.strain, c.time, c.inv.q_over_p, c.inv.p, c.inv.q, c.solid_fraction, c.stress.xx,
+        csv.row({double(st.step), c.strain, c.time, c.inv.q_over_p, c.inv.p, c.inv.q, c.solid_fraction, c.stress.xx,
                  c.stress.xy, c.stress.yx, c.stress.yy, c.inv.angle, c.inv.asymmetry, c.wall_syy, c.wall_sxy,
                  c.thickness, c.z.z, c.z.z_backbone, c.z.floating_fraction, double(r.solve.iterations),
                  double(r.solve.converged), r.solve.quad, r.solve.maxm, r.natural_map_error,
@@ -143,65 +247,74 @@ int run(const Options& o, Law law) {
                  a.harmonic_q_over_p(), af.a_c, af.a_n, af.a_t, a.mean_fn});
     };
     auto snapshots = [&](const gouge::CellSample& c, const auto& sc) {
-        if (vtk && step % o.vtk_every == 0)
+        if (vtk && st.step % o.vtk_every == 0)
             vtk->write(c.time, sc.system(), sc.stepper().pair_contacts(), sc.stepper().wall_contacts(), dt);
     };
     auto progress = [&](const gouge::CellSample& c, const auto&) {
-        if (c.strain < next_report || o.quiet) return;
+        if (c.strain < st.next_report) return;
+        st.next_report += s.strain / 50.0;
+        if (o.quiet) return;
         const auto& r = c.report;
         const double el = std::chrono::duration<double>(clock::now() - t_shear).count();
-        const double eta = c.strain > 0 ? el * (s.strain - c.strain) / c.strain : 0.0;
+        const double rate = (st.step - step_at_start) / std::max(el, 1e-9);
+        const double eta = rate > 0 ? (total_steps - st.step) / rate : 0.0;
         fmt::print("  strain {:5.3f}  q/p {:6.3f}  nu {:.4f}  z {:.2f}  iter {:4d}  err {:.1e}  contacts {:5d}"
                    "  {:5.0f} steps/s  ETA {}\n",
                    c.strain, c.inv.q_over_p, c.solid_fraction, c.z.z, r.solve.iterations, r.natural_map_error,
-                   r.pair_contacts + r.wall_contacts, step / std::max(el, 1e-9), duration(eta));
+                   r.pair_contacts + r.wall_contacts, rate, duration(std::max(0.0, eta)));
         std::fflush(stdout);
-        next_report += s.strain / 50.0;
+    };
+    auto checkpoints = [&](const gouge::CellSample&, const auto&) {
+        if (o.checkpoint_every > 0 && st.step % o.checkpoint_every == 0) write_checkpoint();
+        if (o.stop_after_steps > 0 && st.step >= o.stop_after_steps) stop_requested = true;  // a simulated interruption
     };
     try {
-        cell.shear_to(s.strain, [] { return !stop_requested; }, solver_statistics, time_series, snapshots,
-                      progress, gouge::RunGuard(o.guard));
+        cell.shear_to(s.strain, [] { return !stop_requested; }, solver_statistics, time_series, snapshots, progress,
+                      gouge::RunGuard(o.guard, st.step), checkpoints);
         if (stop_requested) {
             status = "interrupted";
             message = "stopped by a signal";
+            write_checkpoint();
         }
     } catch (const gouge::Error& e) {
         status = "failed";
         message = e.what();
     }
     csv.flush();
-    const double wall_seconds = std::chrono::duration<double>(clock::now() - t_start).count();
+    const double wall_seconds = st.wall_seconds + std::chrono::duration<double>(clock::now() - t_start).count();
     const double from = 0.5 * s.strain;
-    auto stat = [&](const std::vector<double>& v) {
-        const auto m = gouge::statistics_from(strain, v, from);
+    auto stat = [&](const char* key) {
+        const auto m = gouge::statistics_from(series["strain"], series[key], from);
         return nlohmann::json{{"mean", m.mean}, {"std", m.std}, {"samples", m.samples}};
     };
+    const long step = st.step;
     const double steps_d = std::max(1.0, double(step));
+    const double step_seconds = st.step_seconds, sum_iter = st.sum_iter;
     nlohmann::json j;
     j["status"] = status;
     if (!message.empty()) j["message"] = message;
-    j["q_over_p"] = stat(qp);
-    j["solid_fraction"] = stat(nu);
-    j["coordination"] = stat(z);
-    j["coordination_backbone"] = stat(zb);
-    j["floating_fraction"] = stat(fl);
-    j["inertial_number"] = stat(inum);
-    j["sigma_yy"] = stat(syy);
-    j["sigma_xy"] = stat(sxy);
-    j["wall_sigma_yy"] = stat(wsyy);
-    j["wall_sigma_xy"] = stat(wsxy);
-    j["asymmetry"] = stat(asym);
-    j["principal_angle"] = stat(angle);
-    j["natural_map_error"] = stat(err);
+    j["q_over_p"] = stat("qp");
+    j["solid_fraction"] = stat("nu");
+    j["coordination"] = stat("z");
+    j["coordination_backbone"] = stat("zb");
+    j["floating_fraction"] = stat("fl");
+    j["inertial_number"] = stat("inum");
+    j["sigma_yy"] = stat("syy");
+    j["sigma_xy"] = stat("sxy");
+    j["wall_sigma_yy"] = stat("wsyy");
+    j["wall_sigma_xy"] = stat("wsxy");
+    j["asymmetry"] = stat("asym");
+    j["principal_angle"] = stat("angle");
+    j["natural_map_error"] = stat("err");
     j["anisotropy"] = {{"method", "tensors (fabric and force tensors, physics.md 6)"},
-                       {"a_c", stat(ac)},
-                       {"a_n", stat(an)},
-                       {"a_t", stat(at)},
-                       {"theta_c", stat(thc)},
-                       {"harmonic_q_over_p", stat(harm)},
+                       {"a_c", stat("ac")},
+                       {"a_n", stat("an")},
+                       {"a_t", stat("at")},
+                       {"theta_c", stat("thc")},
+                       {"harmonic_q_over_p", stat("harm")},
                        {"from_histograms",
-                        {{"a_c", stat(ac_fit)}, {"a_n", stat(an_fit)}, {"a_t", stat(at_fit)},
-                         {"harmonic_q_over_p", stat(harm_fit)}}}};
+                        {{"a_c", stat("ac_fit")}, {"a_n", stat("an_fit")}, {"a_t", stat("at_fit")},
+                         {"harmonic_q_over_p", stat("harm_fit")}}}};
     const auto pdf_fit = pdf.fit(o.pdf);
     auto finite_or_null = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
     j["pdf"] = {{"alpha", finite_or_null(pdf_fit.alpha)},
@@ -217,13 +330,13 @@ int run(const Options& o, Law law) {
     j["target_strain"] = s.strain;
     j["averaged_from_strain"] = from;
     j["steps"] = step;
-    j["compaction_steps"] = compaction_steps;
+    j["compaction_steps"] = st.compaction_steps;
     j["compacted"] = cell.compacted();
     j["initial_max_overlap"] = cell.initial_overlap();
     j["particles"] = s.particles;
     j["shape"] = o.shape;
     if (o.shape == "polygon") j["sides"] = o.sides;
-    j["side_side_pairs_per_step"] = double(side_side) / steps_d;
+    j["side_side_pairs_per_step"] = double(st.side_side) / steps_d;
     j["mu_s"] = o.mu_s;
     j["mu_r"] = o.mu_r;
     j["d_min"] = s.d_min;
@@ -241,15 +354,19 @@ int run(const Options& o, Law law) {
     j["wall_mass"] = cell.wall_mass();
     j["seed"] = s.seed;
     j["threads"] = o.threads;
+    j["state_hash"] = fmt::format("{:016x}", cell.state_hash());
+    j["resumed"] = o.resume;
     j["wall_seconds"] = wall_seconds;
     j["step_seconds"] = step_seconds;
-    j["stage_seconds"] = {{"detect", stage[0]}, {"build", stage[1]}, {"solve", stage[2]}, {"integrate", stage[3]}};
+    j["stage_seconds"] = {{"detect", st.stage[0]}, {"build", st.stage[1]}, {"solve", st.stage[2]}, {"integrate", st.stage[3]}};
     j["iterations_per_step"] = sum_iter / steps_d;
-    j["contacts_per_step"] = sum_contacts / steps_d;
-    j["contact_updates_per_second"] = step_seconds > 0 ? double(updates) / step_seconds : 0.0;
-    j["converged_fraction"] = double(converged) / steps_d;
-    j["max_overlap"] = max_overlap;
+    j["contacts_per_step"] = st.sum_contacts / steps_d;
+    j["contact_updates_per_second"] = step_seconds > 0 ? double(st.updates) / step_seconds : 0.0;
+    j["converged_fraction"] = double(st.converged) / steps_d;
+    j["max_overlap"] = st.max_overlap;
     gouge::write_file_atomically(dir / "summary.json", j.dump(2) + "\n");
+    const double max_overlap = st.max_overlap;
+    const double converged = double(st.converged);
 
     // the force PDF (classes of width 0.1 up to 10 mean forces) and the network of the last state
     {
@@ -259,10 +376,12 @@ int run(const Options& o, Law law) {
         for (const auto& d : pdf.density(edges)) pcsv.row({d.from, d.to, d.density, double(d.count)});
         pcsv.flush();
     }
-    const auto picture = gouge::network_picture(cell.system(), cell.stepper().pair_contacts(),
-                                                cell.stepper().wall_contacts(), dt);
-    gouge::write_file_atomically(dir / "network.svg", gouge::network_svg(picture));
-    gouge::write_network_png(picture, dir / "network.png", std::clamp(1600.0 / cell.width(), 4.0, 40.0));
+    if (step > step_at_start) {  // the last step's contacts are there
+        const auto picture = gouge::network_picture(cell.system(), cell.stepper().pair_contacts(),
+                                                    cell.stepper().wall_contacts(), dt);
+        gouge::write_file_atomically(dir / "network.svg", gouge::network_svg(picture));
+        gouge::write_network_png(picture, dir / "network.png", std::clamp(1600.0 / cell.width(), 4.0, 40.0));
+    }
 
     auto row = [](const char* name, const nlohmann::json& v) {
         fmt::print("  {:<26} {:>10.4f} ± {:.4f}\n", name, v["mean"].get<double>(), v["std"].get<double>());
@@ -286,7 +405,7 @@ int run(const Options& o, Law law) {
                pdf_fit.alpha, o.pdf.alpha_from, o.pdf.alpha_to, "PDF beta", pdf_fit.beta, o.pdf.beta_from,
                o.pdf.beta_to);
     fmt::print("  {:<26} {:>10.1f}\n  {:<26} {:>10.3f}\n  {:<26} {:>10.3g}\n  {:<26} {:>10.3g}\n  {:<26} {:>10}\n",
-               "iterations per step", sum_iter / steps_d, "converged fraction", double(converged) / steps_d,
+               "iterations per step", sum_iter / steps_d, "converged fraction", converged / steps_d,
                "contact updates / s", j["contact_updates_per_second"].get<double>(), "max overlap / d", max_overlap,
                "wall time", duration(wall_seconds));
     fmt::print("wrote {}/summary.json, timeseries.csv, pdf.csv, network.svg, network.png{}\n", dir.string(),
@@ -296,7 +415,8 @@ int run(const Options& o, Law law) {
         return 3;
     }
     if (status == "interrupted") {
-        fmt::print(stderr, "gouge-shear: interrupted at step {}; partial results are in {}\n", step, dir.string());
+        fmt::print(stderr, "gouge-shear: interrupted at step {}; partial results and checkpoint.bin are in {} "
+                   "(the same command with --resume continues)\n", step, dir.string());
         return 130;
     }
     return 0;
@@ -355,6 +475,11 @@ int main(int argc, char** argv) {
                 "stop after this many consecutive steps at the iteration cap (0: never)", 0, 1000000000)
         .option("escape-margin", o.guard.escape_margin,
                 "stop when a centre is this far beyond a wall (in d; 0: never)", 0.0, 1e6)
+        .option("checkpoint-every", o.checkpoint_every,
+                "write checkpoint.bin every K steps (and on SIGINT/SIGTERM; 0: only then)", 0, 1000000000)
+        .option("stop-after-steps", o.stop_after_steps,
+                "stop as if interrupted after K shear steps (tests of --resume; 0: never)", 0, 1000000000)
+        .flag("resume", o.resume, "continue the run whose checkpoint.bin is in --out (same options)")
         .option("vtk-every", o.vtk_every, "write VTK snapshots every K steps (0: none)", 0, 1000000000)
         .option("pdf-alpha-from", o.pdf.alpha_from, "force PDF: power-law fit range start (f/<f>)", 1e-6, 1.0)
         .option("pdf-alpha-to", o.pdf.alpha_to, "force PDF: power-law fit range end", 1e-6, 1.0)

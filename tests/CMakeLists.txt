@@ -22,6 +22,17 @@ if(TARGET gouge-shear)
   add_test(NAME cli.bad_options COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:gouge-shear>)
   add_test(NAME cli.small_run COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gouge-shear>
            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/small-run -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/small_run.cmake)
+  add_test(NAME cli.resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/resume.sh $<TARGET_FILE:gouge-shear>)
+  # the reference build of the recorded trajectory hash: g++ 12, Release, no sanitizers
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12
+     AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13 AND CMAKE_BUILD_TYPE STREQUAL "Release" AND NOT GOUGE_SANITIZE)
+    set(reference_build ON)
+  else()
+    set(reference_build OFF)
+  endif()
+  add_test(NAME determinism.state_hash COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gouge-shear>
+           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/determinism -DREFERENCE_BUILD=${reference_build}
+           -DRECORDED=aab1dd3cf835ebcc -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.cmake)
   add_test(NAME cli.small_run_polygons COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gouge-shear>
            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/small-run-polygons "-DARGS=--shape;polygon;--sides;6"
            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/small_run.cmake)

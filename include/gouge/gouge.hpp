@@ -17,6 +17,7 @@
 #include "gouge/core/periodic_box.hpp"
 #include "gouge/core/types.hpp"
 #include "gouge/io/atomic_file.hpp"
+#include "gouge/io/binary_archive.hpp"
 #include "gouge/io/command_line.hpp"
 #include "gouge/io/csv_writer.hpp"
 #include "gouge/io/network_picture.hpp"

@@ -57,6 +57,13 @@ public:
         if (x > 0.0 && std::isfinite(x)) x_.push_back(static_cast<float>(x));
         sorted_ = false;
     }
+    /// The values accumulated (for a checkpoint).
+    [[nodiscard]] const std::vector<float>& values() const { return x_; }
+    /// Replaces the values by `v` (from values()).
+    void restore(std::vector<float> v) {
+        x_ = std::move(v);
+        sorted_ = false;
+    }
     /// Number of forces accumulated.
     [[nodiscard]] std::size_t size() const { return x_.size(); }
 

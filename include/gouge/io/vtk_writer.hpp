@@ -104,6 +104,16 @@ public:
         write_collection("contacts");
     }
 
+    /// The times of the snapshots written so far (for a checkpoint).
+    [[nodiscard]] const std::vector<double>& times() const { return frames_; }
+    /// Continues a series whose first snapshots (at `times`) are on disk.
+    void restore(std::vector<double> times) {
+        frames_ = std::move(times);
+        if (!frames_.empty()) {
+            write_collection("particles");
+            write_collection("contacts");
+        }
+    }
     /// Snapshots written so far.
     [[nodiscard]] std::size_t frames() const { return frames_.size(); }
 

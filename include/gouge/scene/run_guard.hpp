@@ -29,7 +29,8 @@ struct GuardSettings {
 /// The checks, called after every step.
 class RunGuard {
 public:
-    explicit RunGuard(GuardSettings s = {}) : s_(s) {
+    /// Checks with bounds `s`; `steps_done` steps were made before (a resumed run).
+    explicit RunGuard(GuardSettings s = {}, long steps_done = 0) : s_(s), step_(steps_done) {
         require(s_.max_overlap >= 0.0 && s_.max_unconverged_steps >= 0 && s_.escape_margin >= 0.0,
                 "run guard: the bounds must be >= 0");
     }

@@ -218,6 +218,69 @@ public:
         return steps;
     }
 
+    /// Writes the state a resumed run needs (after start_shear): poses,
+    /// velocities, walls, time and the warm start of the next step. The
+    /// particles themselves are rebuilt from the settings (same seed).
+    template <class Archive>
+    void save(Archive& a) const {
+        require(stepper_.has_value(), "shear cell: a checkpoint is written while shearing");
+        a.put(radius_hash());
+        std::vector<double> pose;
+        for (const auto& p : sys_.pose) pose.insert(pose.end(), {p.x.x(), p.x.y(), p.theta});
+        a.put(pose);
+        a.put(sys_.motion);
+        a.put(sys_.wall);
+        a.put(time_);
+        a.put(initial_overlap_);
+        a.put(static_cast<std::uint8_t>(compacted_));
+        stepper_->save_warm_start(a);
+    }
+    /// Restores what save() wrote into a cell built with the same settings.
+    template <class Archive>
+    void load(Archive& a) {
+        std::uint64_t h = 0;
+        a.get(h);
+        require(h == radius_hash(), "checkpoint: its particles differ from these settings' (another seed or size?)");
+        std::vector<double> pose;
+        a.get(pose);
+        require(pose.size() == 3 * sys_.pose.size(), "checkpoint: the number of particles differs");
+        for (std::size_t i = 0; i < sys_.pose.size(); ++i)
+            sys_.pose[i] = Pose{Vec2{pose[3 * i], pose[3 * i + 1]}, pose[3 * i + 2]};
+        std::vector<BodyMotion> motion;
+        std::vector<HorizontalWall> wall;
+        a.get(motion);
+        a.get(wall);
+        require(motion.size() == sys_.motion.size() && wall.size() == sys_.wall.size(),
+                "checkpoint: the number of bodies differs");
+        sys_.motion = std::move(motion);
+        sys_.wall = std::move(wall);
+        a.get(time_);
+        a.get(initial_overlap_);
+        std::uint8_t c = 0;
+        a.get(c);
+        compacted_ = c != 0;
+        stepper_.emplace(law_, RoughWall{}, step_settings());
+        stepper_->load_warm_start(a);
+    }
+    /// A hash of the state (poses, velocities, walls): equal hashes, equal trajectories.
+    [[nodiscard]] std::uint64_t state_hash() const {
+        std::uint64_t h = 1469598103934665603ull;
+        auto mix = [&h](const void* p, std::size_t n) {
+            const auto* b = static_cast<const unsigned char*>(p);
+            for (std::size_t k = 0; k < n; ++k) h = (h ^ b[k]) * 1099511628211ull;
+        };
+        for (const auto& p : sys_.pose) {
+            const double v[3] = {p.x.x(), p.x.y(), p.theta};
+            mix(v, sizeof v);
+        }
+        mix(sys_.motion.data(), sys_.motion.size() * sizeof(BodyMotion));
+        for (const auto& w : sys_.wall) {
+            const double v[2] = {w.y, w.shift};
+            mix(v, sizeof v);
+        }
+        return h;
+    }
+
     /// γ = Δx / H.
     [[nodiscard]] double strain() const { return sys_.wall[1].shift / thickness(); }
     /// H, the distance between the walls.
@@ -246,6 +309,14 @@ public:
     [[nodiscard]] const ShearCellSettings& settings() const { return s_; }
 
 private:
+    std::uint64_t radius_hash() const {
+        std::uint64_t h = 1469598103934665603ull;
+        for (const auto& sh : sys_.shape) {
+            const auto* b = reinterpret_cast<const unsigned char*>(&sh.radius);
+            for (std::size_t k = 0; k < sizeof(double); ++k) h = (h ^ b[k]) * 1099511628211ull;
+        }
+        return h;
+    }
     StepSettings step_settings() const {
         StepSettings st;
         st.dt = dt_;

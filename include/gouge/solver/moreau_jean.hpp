@@ -21,6 +21,7 @@
 #include <chrono>
 #include <cmath>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "gouge/broadphase/grid.hpp"
@@ -193,7 +194,43 @@ public:
     /// The settings in use.
     [[nodiscard]] const StepSettings& settings() const { return settings_; }
 
+    /// What the next step needs of this one (the keys and impulses of its
+    /// contacts, for the warm start), written for a checkpoint.
+    template <class Archive>
+    void save_warm_start(Archive& a) const {
+        save_group(a, pairs_);
+        save_group(a, walls_);
+    }
+    /// Restores what save_warm_start wrote: the next step continues exactly.
+    template <class Archive>
+    void load_warm_start(Archive& a) {
+        load_group(a, pairs_);
+        load_group(a, walls_);
+    }
+
 private:
+    template <class Archive, class G>
+    static void save_group(Archive& a, const G& g) {
+        std::vector<decltype(g.rows[0].R)> R;
+        for (const auto& r : g.rows) R.push_back(r.R);
+        a.put(g.key);
+        a.put(R);
+    }
+    template <class Archive, class G>
+    static void load_group(Archive& a, G& g) {
+        std::vector<std::uint64_t> key;
+        std::vector<std::remove_cvref_t<decltype(g.rows[0].R)>> R;
+        a.get(key);
+        a.get(R);
+        require(key.size() == R.size(), "checkpoint: contact keys and impulses differ in number");
+        g.clear();
+        g.rows.resize(R.size());
+        for (std::size_t k = 0; k < R.size(); ++k) g.rows[k].R = R[k];
+        g.key = std::move(key);
+        g.branch.assign(R.size(), Vec2::Zero());
+        g.gap.assign(R.size(), 0.0);
+    }
+
     PairLaw pair_law_;
     WallLaw wall_law_;
     StepSettings settings_;

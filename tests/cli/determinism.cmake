@@ -1,0 +1,33 @@
+# Determinism: the same seed, build and thread count give the same trajectory.
+# Two runs of gouge-shear must end with the same state_hash (an FNV-1a hash of
+# every pose, velocity and wall position), and, on the reference build, with
+# the recorded one below.
+#
+# When the recorded value may legitimately change: any change of the
+# algorithm or of its defaults (detection, contact order, NLGS sweep, time
+# step, compaction), of the compiler, its version or flags (-O level,
+# -march, FMA contraction), of Eigen or of libm. Such a change must be made
+# on purpose: rerun this test, check the physics tests still pass, and record
+# the new value with the commit that changes it.
+set(recorded_hash "${RECORDED}")
+foreach(run a b)
+  file(REMOVE_RECURSE ${OUT}/${run})
+  execute_process(COMMAND ${EXE} --particles 80 --strain 0.04 --seed 3 --quiet --out ${OUT}/${run}
+                  RESULT_VARIABLE rc OUTPUT_QUIET)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "gouge-shear exited with ${rc}")
+  endif()
+  file(READ ${OUT}/${run}/summary.json summary)
+  string(JSON hash_${run} GET "${summary}" state_hash)
+endforeach()
+if(NOT hash_a STREQUAL hash_b)
+  message(FATAL_ERROR "two identical runs differ: ${hash_a} and ${hash_b}")
+endif()
+message(STATUS "state hash ${hash_a}")
+if(REFERENCE_BUILD)
+  if(NOT hash_a STREQUAL recorded_hash)
+    message(FATAL_ERROR "state hash ${hash_a} differs from the recorded ${recorded_hash} (see the comment in "
+                        "tests/cli/determinism.cmake for when that is legitimate)")
+  endif()
+  message(STATUS "equals the recorded hash of the reference build")
+endif()

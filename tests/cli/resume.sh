@@ -1,0 +1,77 @@
+#!/usr/bin/env bash
+# Checkpoint and restart of gouge-shear: a run stopped midway (simulated with
+# --stop-after-steps, and by a real SIGINT) and resumed with --resume ends in
+# the same state, bit for bit (state_hash), with the same time series and
+# summary as the run that was never stopped; broken or foreign checkpoints
+# are refused with a one-line error and exit 2.
+set -u
+exe="$1"
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+fail=0
+same_run() {  # same_run name dirA dirB
+  /usr/bin/python3 - "$2" "$3" "$1" <<'PY' || fail=1
+import json, sys
+a, b, name = sys.argv[1], sys.argv[2], sys.argv[3]
+ja, jb = json.load(open(a + "/summary.json")), json.load(open(b + "/summary.json"))
+timing = {"wall_seconds", "step_seconds", "stage_seconds", "contact_updates_per_second", "resumed"}
+diff = [k for k in ja if k not in timing and ja[k] != jb.get(k)]
+assert not diff, f"{name}: summaries differ in {diff}"
+assert ja["state_hash"] == jb["state_hash"], (ja["state_hash"], jb["state_hash"])
+assert jb["resumed"] is True and ja["status"] == jb["status"] == "completed"
+for f in ("timeseries.csv", "pdf.csv"):
+    assert open(a + "/" + f).read() == open(b + "/" + f).read(), f"{name}: {f} differs"
+print(f"ok   {name}: state {ja['state_hash']} after {ja['steps']} steps, identical summaries and time series")
+PY
+}
+for args in "--particles 80 --strain 0.04" "--particles 80 --strain 0.04 --mu-r 0.1" \
+            "--particles 60 --strain 0.03 --shape polygon --sides 6"; do
+  # shellcheck disable=SC2086
+  "$exe" $args --quiet --checkpoint-every 40 --out "$work/a" >/dev/null || { echo "FAIL: $args"; fail=1; }
+  # shellcheck disable=SC2086
+  "$exe" $args --quiet --checkpoint-every 40 --out "$work/b" --stop-after-steps 70 >/dev/null 2>&1
+  rc=$?; [ $rc -eq 130 ] || { echo "FAIL: the stopped run exited $rc, not 130"; fail=1; }
+  # shellcheck disable=SC2086
+  "$exe" $args --quiet --checkpoint-every 40 --out "$work/b" --resume >/dev/null || { echo "FAIL: resume $args"; fail=1; }
+  same_run "$args" "$work/a" "$work/b"
+  rm -rf "$work/a" "$work/b"
+done
+
+# a real SIGINT in the middle of the shear
+args=(--particles 150 --strain 0.25 --quiet --checkpoint-every 0)
+"$exe" "${args[@]}" --out "$work/a" >/dev/null
+"$exe" "${args[@]}" --out "$work/b" >"$work/b.log" 2>&1 &
+pid=$!
+for _ in $(seq 1 400); do [ -f "$work/b/timeseries.csv" ] && break; sleep 0.05; done  # the shear has begun
+sleep 0.5
+kill -INT $pid; wait $pid; rc=$?
+[ $rc -eq 130 ] || { echo "FAIL: SIGINT: exit $rc, not 130"; fail=1; }
+[ -f "$work/b/checkpoint.bin" ] || { echo "FAIL: SIGINT left no checkpoint"; fail=1; }
+"$exe" "${args[@]}" --out "$work/b" --resume >/dev/null || { echo "FAIL: resume after SIGINT"; fail=1; }
+same_run "SIGINT at step $(grep -o 'interrupted at step [0-9]*' "$work/b.log" | grep -o '[0-9]*$')" "$work/a" "$work/b"
+
+# refusals: other options, a corrupted, a truncated, a foreign checkpoint, none at all
+refuse() {  # refuse "what" args...
+  local what="$1"; shift
+  local err rc
+  err=$("$exe" "$@" 2>&1 >/dev/null); rc=$?
+  if [ $rc -ne 2 ] || [ "$(printf '%s\n' "$err" | wc -l)" -ne 1 ] || ! printf '%s' "$err" | grep -q -- "$what"; then
+    echo "FAIL ($what): exit $rc, '$err'"; fail=1
+  else
+    echo "ok   $err"
+  fi
+}
+"$exe" --particles 60 --strain 0.03 --quiet --out "$work/c" --stop-after-steps 20 >/dev/null 2>&1
+cp "$work/c/checkpoint.bin" "$work/good.bin"
+refuse "checkpoint was written with --mu-s 0.4, not 0.5" --particles 60 --strain 0.03 --mu-s 0.5 --out "$work/c" --resume
+refuse "checkpoint was written with --particles 60, not 61" --particles 61 --strain 0.03 --out "$work/c" --resume
+/usr/bin/python3 -c "
+import sys; p = sys.argv[1]; b = bytearray(open(p, 'rb').read()); b[len(b) // 2] ^= 0x40; open(p, 'wb').write(b)" \
+  "$work/c/checkpoint.bin"
+refuse "corrupted checkpoint (checksum mismatch)" --particles 60 --strain 0.03 --out "$work/c" --resume
+head -c 5000 "$work/good.bin" > "$work/c/checkpoint.bin"
+refuse "truncated or padded checkpoint" --particles 60 --strain 0.03 --out "$work/c" --resume
+printf 'not a checkpoint at all, but long enough to have a header' > "$work/c/checkpoint.bin"
+refuse "not a checkpoint of this program" --particles 60 --strain 0.03 --out "$work/c" --resume
+refuse "no checkpoint in" --particles 60 --strain 0.03 --out "$work/none" --resume
+exit $fail
