@@ -10,9 +10,11 @@
 //                    (one gouge-shear command a line: GNU parallel, a Slurm array)
 //                    gouge-reproduce --out DIR --collect ...
 //
-// A case whose summary.json says "completed" is never run again; a failed or
-// interrupted one is moved aside (NAME.attempt-K) and run again, so nothing
-// computed is lost.
+// A case whose summary.json says "completed" is never run again; an
+// interrupted one continues from its checkpoint (gouge-shear --resume); a
+// failed one is moved aside (NAME.attempt-K) and run again, so nothing
+// computed is lost. Interrupting gouge-reproduce (SIGINT/SIGTERM) interrupts
+// its runs, which write their checkpoints.
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -53,7 +55,7 @@ struct Options {
     std::string out = "reproduce-out";
     std::string shear_exe;
     std::string shear_args;
-    bool list = false, collect_only = false, quiet = false;
+    bool list = false, collect_only = false, quiet = false, resume = false;
 };
 
 /// One run of gouge-shear.
@@ -161,18 +163,22 @@ std::string duration(double s) {
 /// Starts gouge-shear for a case, its output into DIR/cases/NAME/log.txt.
 pid_t start(const Options& o, const Case& c) {
     const fs::path dir = fs::path(o.out) / "cases" / c.name;
-    if (fs::exists(dir)) {  // a failed or interrupted attempt: keep it aside
+    const auto before = read_summary(dir);
+    const bool resumable = fs::exists(dir / "checkpoint.bin") && before.is_object() &&
+                           before.value("status", "") == "interrupted";
+    if (fs::exists(dir) && !resumable) {  // a failed attempt, or one without checkpoint: keep it aside
         int k = 1;
         while (fs::exists(dir.string() + fmt::format(".attempt-{}", k))) ++k;
         fs::rename(dir, dir.string() + fmt::format(".attempt-{}", k));
     }
     fs::create_directories(dir);
-    const auto args = command_of(o, c);
+    auto args = command_of(o, c);
+    if (resumable) args.push_back("--resume");  // an interrupted run continues from its checkpoint
     const std::string log = (dir / "log.txt").string();
     const pid_t pid = fork();
     gouge::require(pid >= 0, "gouge-reproduce: fork failed");
     if (pid == 0) {
-        std::FILE* f = std::freopen(log.c_str(), "w", stdout);
+        std::FILE* f = std::freopen(log.c_str(), resumable ? "a" : "w", stdout);
         if (f == nullptr) _exit(126);
         dup2(fileno(stdout), fileno(stderr));
         std::vector<char*> argv;
@@ -409,6 +415,8 @@ int main(int argc, char** argv) {
         .option("gouge-shear", o.shear_exe, "the gouge-shear program (default: beside this one)")
         .option("shear-args", o.shear_args, "further gouge-shear options for every run, e.g. '--tol 1e-4'")
         .flag("list", o.list, "print one gouge-shear command per run (for GNU parallel or a job array) and stop")
+        .flag("resume", o.resume, "continue an interrupted reproduction (what it does anyway: done runs are skipped, "
+                                  "interrupted ones resumed)")
         .flag("collect", o.collect_only, "only collect the completed runs in --out into results.csv and points.csv");
     std::vector<Case> cases;
     try {
