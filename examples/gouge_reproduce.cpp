@@ -55,6 +55,7 @@ struct Options {
     std::string out = "reproduce-out";
     std::string shear_exe;
     std::string shear_args;
+    double overlap_correction = 0.05;
     bool list = false, collect_only = false, quiet = false, resume = false;
 };
 
@@ -128,6 +129,7 @@ std::vector<std::string> command_of(const Options& o, const Case& c) {
     } else {
         a.insert(a.end(), {"--shape", "polygon", "--sides", std::to_string(c.sides)});
     }
+    a.insert(a.end(), {"--overlap-correction", fmt::format("{}", o.overlap_correction)});
     for (auto& w : split_words(o.shear_args)) a.push_back(w);
     return a;
 }
@@ -413,6 +415,9 @@ int main(int argc, char** argv) {
         .option("jobs", o.jobs, "runs at a time (0: one per core)", 0, 4096)
         .option("out", o.out, "output directory")
         .option("gouge-shear", o.shear_exe, "the gouge-shear program (default: beside this one)")
+        .option("overlap-correction", o.overlap_correction,
+                "beta of every run's gap term beta g/h for overlaps (0: max(g,0)/h, overlaps drift to 10-25 % of d "
+                "for squares and triangles over a strain of 2)", 0.0, 1.0)
         .option("shear-args", o.shear_args, "further gouge-shear options for every run, e.g. '--tol 1e-4'")
         .flag("list", o.list, "print one gouge-shear command per run (for GNU parallel or a job array) and stop")
         .flag("resume", o.resume, "continue an interrupted reproduction (what it does anyway: done runs are skipped, "
@@ -450,7 +455,7 @@ int main(int argc, char** argv) {
         }
         fs::create_directories(fs::path(o.out) / "cases");
         if (o.collect_only) return collect(o, cases) > 0 ? 0 : 3;
-        nlohmann::json settings{{"mu_r", o.mu_r}, {"sides", o.sides}, {"seeds", o.seeds}, {"particles", o.particles},
+        nlohmann::json settings{{"mu_r", o.mu_r}, {"overlap_correction", o.overlap_correction}, {"sides", o.sides}, {"seeds", o.seeds}, {"particles", o.particles},
                                 {"strain", o.strain}, {"mu_s", o.mu_s}, {"shear_args", o.shear_args},
                                 {"version", gouge::version_string}};
         gouge::write_file_atomically(fs::path(o.out) / "reproduce.json", settings.dump(2) + "\n");

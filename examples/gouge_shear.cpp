@@ -101,7 +101,7 @@ nlohmann::json trajectory_settings(const Options& o) {
     return {{"particles", c.particles}, {"dmin", c.d_min}, {"dmax", c.d_max}, {"width", c.width},
             {"pressure", c.pressure}, {"inertial-number", c.inertial_number}, {"strain", c.strain},
             {"strain-per-step", c.strain_per_step}, {"dt", c.dt}, {"theta", c.theta},
-            {"restore-penetration", c.restore_penetration}, {"alert", c.alert}, {"tol", c.tolerance},
+            {"restore-penetration", c.restore_penetration}, {"overlap-correction", c.overlap_correction}, {"alert", c.alert}, {"tol", c.tolerance},
             {"max-iter", c.max_iterations}, {"wall-mass", c.wall_mass}, {"seed", c.seed}, {"mu-s", o.mu_s},
             {"mu-r", o.mu_r}, {"shape", o.shape}, {"sides", o.sides}, {"vtk-every", o.vtk_every},
             {"threads", o.threads}, {"version", gouge::version_string}};
@@ -347,6 +347,7 @@ int run(const Options& o, Law law) {
     j["dt"] = dt;
     j["theta"] = s.theta;
     j["restore_penetration"] = s.restore_penetration;
+    j["overlap_correction"] = s.restore_penetration ? 1.0 : s.overlap_correction;
     j["shear_rate"] = cell.shear_rate();
     j["target_inertial_number"] = s.inertial_number;
     j["tolerance"] = s.tolerance;
@@ -486,6 +487,8 @@ int main(int argc, char** argv) {
         .option("pdf-beta-from", o.pdf.beta_from, "force PDF: exponential fit range start", 0.0, 100.0)
         .option("pdf-beta-to", o.pdf.beta_to, "force PDF: exponential fit range end", 0.0, 100.0)
         .flag("restore-penetration", c.restore_penetration, "gap term g/h: overlaps are pushed apart")
+        .option("overlap-correction", c.overlap_correction,
+                "beta in [0, 1]: overlaps enter the gap term as beta g/h (0: left alone; 1: --restore-penetration)", 0.0, 1.0)
         .flag("quiet", o.quiet, "no progress lines");
     try {
         if (!cli.parse(argc, argv, std::cout)) return 0;

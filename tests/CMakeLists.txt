@@ -32,7 +32,7 @@ if(TARGET gouge-shear)
   endif()
   add_test(NAME determinism.state_hash COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gouge-shear>
            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/determinism -DREFERENCE_BUILD=${reference_build}
-           -DRECORDED=aab1dd3cf835ebcc -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.cmake)
+           -DRECORDED=85e76f0071f018fd -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.cmake)
   add_test(NAME cli.small_run_polygons COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gouge-shear>
            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/small-run-polygons "-DARGS=--shape;polygon;--sides;6"
            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/small_run.cmake)

@@ -46,6 +46,8 @@ struct ShearCellSettings {
     double dt = 0.0;                 ///< time step; 0: from strain_per_step
     double theta = 0.5;              ///< θ of the Moreau–Jean scheme
     bool restore_penetration = false;  ///< gap term g/h (pushes overlaps apart) instead of max(g, 0)/h
+    double overlap_correction = 0.05;  ///< β: overlaps enter the gap term as β g/h (when not restore_penetration);
+                                       ///< 0 lets them drift (10-25 % of d for triangles and squares at γ = 2)
     double alert = 0.02;             ///< alert distance / d
     double tolerance = 1.666e-4;     ///< NLGS tolerance (quad norm)
     int max_iterations = 2000;       ///< NLGS iteration cap
@@ -68,6 +70,7 @@ struct ShearCellSettings {
         require(strain_per_step > 0.0, "shear cell: the strain per step must be positive");
         require(wall_mass >= 0.0, "shear cell: the wall mass must be >= 0 (0: automatic)");
         require(loose_fraction > 0.05 && loose_fraction < 0.6, "shear cell: the loose fraction must lie in (0.05, 0.6)");
+        require(overlap_correction >= 0.0 && overlap_correction <= 1.0, "shear cell: the overlap correction must lie in [0, 1]");
     }
 };
 
@@ -322,6 +325,7 @@ private:
         st.dt = dt_;
         st.theta = s_.theta;
         st.restore_penetration = s_.restore_penetration;
+        st.overlap_correction = s_.overlap_correction;
         st.alert = s_.alert;
         st.nlgs.tolerance = s_.tolerance;
         st.nlgs.max_iterations = s_.max_iterations;

@@ -56,9 +56,12 @@ struct ContactGroup {
     }
 
     /// Appends the contact of `f` under `law`; `h` the time step; the gap term
-    /// is max(g, 0)/h, or g/h when `restore_penetration`.
+    /// is g/h for a gap g ≥ 0 and β g/h for an overlap, β = `overlap_correction`
+    /// (0: max(g, 0)/h, overlaps are left alone; 1: g/h, they are removed in
+    /// one step; in between, a fraction β per step, as Baumgarte's
+    /// stabilisation does).
     void add(const ContactFrame& f, const L& law, const std::vector<BodyMotion>& motion, double h,
-             bool restore_penetration) {
+             double overlap_correction) {
         ContactRow<L::dofs> r;
         r.i = f.i;
         r.j = f.j;
@@ -69,7 +72,7 @@ struct ContactGroup {
         r.cti = cross(f.lever_i, t);
         r.cnj = cross(f.lever_j, f.normal);
         r.ctj = cross(f.lever_j, t);
-        r.bias = (restore_penetration ? f.gap : std::max(f.gap, 0.0)) / h;
+        r.bias = (f.gap >= 0.0 ? f.gap : overlap_correction * f.gap) / h;
         r.mu = law.sliding_coefficient();
         r.roll = law.roll_limit(f.rolling_arm);
         const BodyMotion& a = motion[f.i];

@@ -41,7 +41,8 @@ struct StepSettings {
     double dt = 1e-3;                  ///< time step h
     double theta = 0.5;                ///< θ ∈ [0.5, 1]
     double alert = 0.01;               ///< alert distance of the detection
-    bool restore_penetration = false;  ///< gap term g/h instead of max(g, 0)/h
+    bool restore_penetration = false;  ///< gap term g/h instead of max(g, 0)/h (overlap_correction 1)
+    double overlap_correction = 0.0;   ///< β of the gap term β g/h of overlaps when not restore_penetration
     bool compute_error = true;         ///< natural-map error every step
     NlgsSettings nlgs;                 ///< tolerance and cap
 
@@ -50,6 +51,7 @@ struct StepSettings {
         require(dt > 0.0 && std::isfinite(dt), "step: the time step must be positive");
         require(theta >= 0.5 && theta <= 1.0, "step: theta must lie in [0.5, 1]");
         require(alert >= 0.0 && std::isfinite(alert), "step: the alert distance must be >= 0");
+        require(overlap_correction >= 0.0 && overlap_correction <= 1.0, "step: the overlap correction must lie in [0, 1]");
         require(nlgs.tolerance > 0.0, "step: the solver tolerance must be positive");
         require(nlgs.max_iterations >= 1, "step: the iteration cap must be at least 1");
     }
@@ -126,9 +128,10 @@ public:
         const auto t1 = clock::now();
 
         // 2. contact rows and warm start
-        for (const auto& f : frames_) pairs_.add(f, pair_law_, sys.motion, h, settings_.restore_penetration);
+        const double beta = settings_.restore_penetration ? 1.0 : settings_.overlap_correction;
+        for (const auto& f : frames_) pairs_.add(f, pair_law_, sys.motion, h, beta);
         for (const auto& f : wall_frames_)
-            walls_.add(f, wall_law_, sys.motion, h, settings_.restore_penetration);
+            walls_.add(f, wall_law_, sys.motion, h, beta);
         rep.persistent_contacts = pairs_.warm_start_from(previous_pairs_) + walls_.warm_start_from(previous_walls_);
         rep.pair_contacts = pairs_.size();
         rep.side_side_pairs = side_side;
