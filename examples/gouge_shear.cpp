@@ -142,11 +142,9 @@ int run(const Options& o, Law law) {
             cell.load(a);
             st.load(a);
             a.finish();
-        } catch (const gouge::UsageError& e) {
-            fmt::print(stderr, "gouge-shear: error: {}\n", e.what());
-            return 2;
-        } catch (const std::exception& e) {
-            fmt::print(stderr, "gouge-shear: error: --resume: {}\n", e.what());
+        } catch (const std::exception& e) {  // options differ, or the file is broken
+            const bool usage = dynamic_cast<const gouge::UsageError*>(&e) != nullptr;
+            fmt::print(stderr, "gouge-shear: error: {}{}\n", usage ? "" : "--resume: ", e.what());
             return 2;
         }
         fmt::print("resumed from {} at step {} (strain {:.4f})\n", checkpoint.string(), st.step, cell.strain());
@@ -506,10 +504,7 @@ int main(int argc, char** argv) {
         if (o.pdf.beta_from >= o.pdf.beta_to) throw gouge::UsageError("--pdf-beta-from must be below --pdf-beta-to");
         if (cli.given("sides") && o.shape != "polygon") throw gouge::UsageError("--sides needs --shape polygon");
         c.validate();
-    } catch (const gouge::UsageError& e) {
-        fmt::print(stderr, "gouge-shear: error: {}\n", e.what());
-        return 2;
-    } catch (const gouge::Error& e) {
+    } catch (const std::runtime_error& e) {  // gouge::UsageError and gouge::Error: bad input
         fmt::print(stderr, "gouge-shear: error: {}\n", e.what());
         return 2;
     }

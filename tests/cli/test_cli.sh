@@ -6,16 +6,8 @@ exe="$1"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 fail=0
-expect_error() {  # expect_error "what it must mention" args...
-  local what="$1"; shift
-  local err rc
-  err=$("$exe" --out "$work/out" "$@" 2>&1 >/dev/null); rc=$?
-  if [ "$rc" -ne 2 ]; then echo "FAIL ($*): exit $rc, expected 2"; fail=1; return; fi
-  if [ "$(printf '%s\n' "$err" | wc -l)" -ne 1 ]; then echo "FAIL ($*): error is not one line: $err"; fail=1; return; fi
-  if ! printf '%s' "$err" | grep -q -- "$what"; then echo "FAIL ($*): '$err' does not name '$what'"; fail=1; return; fi
-  if [ -e "$work/out" ]; then echo "FAIL ($*): work started"; fail=1; return; fi
-  echo "ok   ($*): $err"
-}
+# shellcheck source=expect_error.sh
+source "$(dirname "$0")/expect_error.sh"
 expect_error "mu-s" --mu-s -0.1
 expect_error "mu-r" --mu-r -1
 expect_error "dmin" --dmin 2.5 --dmax 2.4
