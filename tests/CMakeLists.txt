@@ -10,6 +10,7 @@ add_executable(gouge-tests
   geometry/test_polygon.cpp
   solver/test_dynamics.cpp
   solver/test_fc2d.cpp
+  solver/test_stress_cases.cpp
   analysis/test_analysis.cpp
   analysis/test_microstructure.cpp
   scene/test_shear_cell.cpp

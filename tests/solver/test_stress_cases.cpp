@@ -1,0 +1,155 @@
+// The scenes that break contact solvers (issue 6): mass ratios up to 1e3, a
+// tall stack of squares, nearly parallel sides, coincident centres, a jammed
+// packing sheared fast. Each must give the right answer or fail loudly.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <numbers>
+
+#include "gouge/collide/disk_disk.hpp"
+#include "gouge/collide/polygon_polygon.hpp"
+#include "gouge/law/coulomb.hpp"
+#include "gouge/law/rough_wall.hpp"
+#include "gouge/scene/run_guard.hpp"
+#include "gouge/scene/shear_cell.hpp"
+#include "gouge/solver/moreau_jean.hpp"
+
+using namespace gouge;
+
+namespace {
+StepSettings tight(double dt, int cap = 200000) {
+    StepSettings s;
+    s.dt = dt;
+    s.alert = 0.05;
+    s.nlgs.tolerance = 1e-12;
+    s.nlgs.max_iterations = cap;
+    return s;
+}
+}  // namespace
+
+TEST_CASE("Mass ratios up to 1e3: a column of disks of alternating density carries the weight above", "[solver][stress]") {
+    for (double ratio : {1.0, 1e2, 1e3}) {
+        System<Disk> sys;
+        const int n = 6;
+        for (int k = 0; k < n; ++k) sys.add_particle(Disk{0.5}, Pose{{0.0, 0.5 + k}, 0.0}, k % 2 ? ratio : 1.0);
+        sys.add_wall(HorizontalWall{0.0, 1.0, 0.0});
+        sys.gravity = {0.0, -10.0};
+        const double h = 1e-3;
+        MoreauJean<Disk, Coulomb, Coulomb> stepper(Coulomb(0.4), Coulomb(0.4), tight(h));
+        for (int s = 0; s < 5; ++s) REQUIRE(stepper.step(sys).solve.converged);
+        INFO("mass ratio " << ratio);
+        // contact k (between disks k-1 and k) carries the weight of disks k..n-1
+        const auto& p = stepper.pair_contacts();
+        REQUIRE(p.size() == n - 1);
+        for (std::size_t c = 0; c < p.size(); ++c) {
+            const auto& r = p.rows[c];
+            const std::uint32_t upper = std::max(r.i, r.j);
+            double above = 0.0;
+            for (std::uint32_t k = upper; k < n; ++k) above += sys.mass[k] * 10.0;
+            CHECK(r.R[0] / h == Approx(above).epsilon(1e-8));
+        }
+        for (int k = 0; k < n; ++k) CHECK(std::abs(sys.motion[k].vy) < 1e-10);
+    }
+}
+
+TEST_CASE("A stack of 20 squares stands, each side-side pair carrying the weight above", "[solver][stress][polygon]") {
+    const RegularPolygon<4> sq{std::sqrt(0.5)};
+    System<RegularPolygon<4>> sys;
+    const int n = 20;
+    for (int k = 0; k < n; ++k) sys.add_particle(sq, Pose{{0.0, 0.5 + k}, std::numbers::pi / 4});
+    sys.add_wall(HorizontalWall{0.0, 1.0, 0.0});
+    sys.gravity = {0.0, -10.0};
+    const double h = 1e-3;
+    StepSettings st = tight(h);
+    // NLGS carries the weight down one pair per sweep: from a cold start a 20-stack takes ~2000 sweeps for a quad
+    // norm of 1e-6 and over 2e5 for 1e-9 (measured); the test asks for 1e-6 and forces to 1e-4
+    st.nlgs.tolerance = 1e-6;
+    MoreauJean<RegularPolygon<4>, Coulomb, Coulomb> stepper(Coulomb(0.4), Coulomb(0.4), st);
+    int iterations = 0;
+    for (int s = 0; s < 50; ++s) {
+        const auto r = stepper.step(sys);
+        REQUIRE(r.solve.converged);
+        iterations = std::max(iterations, r.solve.iterations);
+    }
+    INFO("most iterations in a step: " << iterations);
+    const auto& p = stepper.pair_contacts();
+    REQUIRE(p.size() == 2 * (n - 1));  // two points per side-side pair
+    for (std::size_t c = 0; c < p.size(); c += 2) {
+        const std::uint32_t upper = std::max(p.rows[c].i, p.rows[c].j);
+        CHECK((p.rows[c].R[0] + p.rows[c + 1].R[0]) / h == Approx(10.0 * (n - upper)).epsilon(1e-4));
+    }
+    for (int k = 0; k < n; ++k) {
+        CHECK(std::abs(sys.pose[k].x.x()) < 1e-6);
+        CHECK(std::abs(sys.pose[k].theta - std::numbers::pi / 4) < 1e-6);
+    }
+}
+
+TEST_CASE("Nearly parallel sides: two points with finite frames for tilts down to 1e-12", "[geometry][stress][polygon]") {
+    const RegularPolygon<4> sq{std::sqrt(0.5)};
+    for (double tilt : {1e-3, 1e-6, 1e-9, 1e-12, 0.0}) {
+        INFO("tilt " << tilt);
+        FramePair fp;
+        collide(sq, Pose{{0.0, 0.0}, std::numbers::pi / 4}, sq, Pose{{0.3, 1.0 - 1e-4}, std::numbers::pi / 4 + tilt},
+                0.05, fp);
+        REQUIRE(fp.count == 2);
+        for (int k = 0; k < 2; ++k) {
+            CHECK(std::isfinite(fp.frame[k].gap));
+            CHECK(fp.frame[k].normal.norm() == Approx(1.0));
+            CHECK(std::abs(fp.frame[k].normal.y()) == Approx(1.0).margin(1e-3));
+        }
+    }
+}
+
+TEST_CASE("Coincident centres: finite unit normals, and a step that does not produce NaN", "[geometry][stress]") {
+    FramePair fd;
+    collide(Disk{0.5}, Pose{{1.0, 1.0}, 0.0}, Disk{0.3}, Pose{{1.0, 1.0}, 0.0}, 0.01, fd);
+    REQUIRE(fd.count == 1);
+    CHECK(fd.frame[0].normal.norm() == Approx(1.0));
+    CHECK(fd.frame[0].gap == Approx(-0.8));
+    FramePair fp;
+    collide(RegularPolygon<6>{0.5}, Pose{{1.0, 1.0}, 0.2}, RegularPolygon<3>{0.4}, Pose{{1.0, 1.0}, 1.0}, 0.01, fp);
+    REQUIRE(fp.count >= 1);
+    for (int k = 0; k < fp.count; ++k) CHECK(fp.frame[k].normal.norm() == Approx(1.0));
+    // two coincident disks on a floor: pushed apart (g/h), everything stays finite
+    System<Disk> sys;
+    sys.add_particle(Disk{0.5}, Pose{{0.0, 0.5}, 0.0});
+    sys.add_particle(Disk{0.5}, Pose{{0.0, 0.5}, 0.0});
+    sys.add_wall(HorizontalWall{0.0, 1.0, 0.0});
+    sys.gravity = {0.0, -10.0};
+    StepSettings st = tight(1e-3, 10000);
+    st.restore_penetration = true;
+    MoreauJean<Disk, Coulomb, Coulomb> stepper(Coulomb(0.4), Coulomb(0.4), st);
+    for (int s = 0; s < 200; ++s) stepper.step(sys);
+    for (std::size_t i = 0; i < 2; ++i) {
+        CHECK(std::isfinite(sys.pose[i].x.x()));
+        CHECK(std::isfinite(sys.pose[i].x.y()));
+    }
+    // g/h removes the whole overlap in one step: they separate (fast: a velocity of d/h)
+    CHECK((sys.pose[0].x - sys.pose[1].x).norm() >= 1.0 - 1e-9);
+}
+
+TEST_CASE("A jammed packing sheared fast: the run either converges or the guard stops it by name", "[scene][stress]") {
+    ShearCellSettings s;
+    s.particles = 120;
+    s.inertial_number = 0.5;  // five hundred times the study's rate
+    s.strain = 0.2;
+    s.strain_per_step = 5e-3;
+    s.max_iterations = 50;
+    s.overlap_correction = 0.0;
+    ShearCell<Disk, Coulomb> cell(s, Coulomb(0.4));
+    cell.compact();
+    cell.start_shear();
+    GuardSettings g;
+    g.max_overlap = 0.02;
+    g.max_unconverged_steps = 5;
+    std::string what;
+    try {
+        cell.shear_to(s.strain, [] { return true; }, RunGuard(g));
+    } catch (const Error& e) {
+        what = e.what();
+    }
+    INFO(what);
+    // at this rate and cap the solver cannot keep up: the guard must have said so, naming the step
+    REQUIRE_FALSE(what.empty());
+    CHECK(what.rfind("step ", 0) == 0);
+    CHECK((what.find("beyond the bound") != std::string::npos || what.find("iteration cap") != std::string::npos));
+}
