@@ -465,7 +465,7 @@ int main(int argc, char** argv) {
         .option("max-iter", c.max_iterations, "NLGS iteration cap", 1, 100000000)
         .option("wall-mass", c.wall_mass, "top wall mass (0: rho L d)", 0.0, 1e12)
         .option("seed", seed, "random seed", 0, std::numeric_limits<long long>::max())
-        .option("threads", o.threads, "threads (the solver is sequential for now: 1)", 1, 1)
+        .option("threads", o.threads, "NLGS threads (strips of the cell; deterministic for a given count)", 1, 64)
         .option("shape", o.shape, "particle shape", {"disk", "polygon"})
         .option("sides", o.sides, "sides of the polygons: 3-8, 10, 12, 15, 20, 30 or 60", 3, 60)
         .option("out", o.out, "output directory")
@@ -492,6 +492,7 @@ int main(int argc, char** argv) {
         if (!cli.parse(argc, argv, std::cout)) return 0;
         c.particles = static_cast<std::size_t>(particles);
         c.seed = static_cast<std::uint64_t>(seed);
+        c.threads = o.threads;
         if (c.d_min > c.d_max) throw gouge::UsageError("--dmin (" + fmt::format("{}", c.d_min) +
                                                        ") must not exceed --dmax (" + fmt::format("{}", c.d_max) + ")");
         if (o.out.empty()) throw gouge::UsageError("--out: the output directory must not be empty");

@@ -31,8 +31,11 @@ if(TARGET gouge-shear)
   else()
     set(reference_build OFF)
   endif()
+  add_test(NAME determinism.state_hash_2_threads COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gouge-shear>
+           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/determinism-2 -DREFERENCE_BUILD=OFF -DTHREADS=2
+           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.cmake)
   add_test(NAME determinism.state_hash COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gouge-shear>
-           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/determinism -DREFERENCE_BUILD=${reference_build}
+           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/determinism -DREFERENCE_BUILD=${reference_build} -DTHREADS=1
            -DRECORDED=85e76f0071f018fd -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.cmake)
   add_test(NAME cli.small_run_polygons COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gouge-shear>
            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/small-run-polygons "-DARGS=--shape;polygon;--sides;6"

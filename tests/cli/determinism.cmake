@@ -1,4 +1,6 @@
-# Determinism: the same seed, build and thread count give the same trajectory.
+# Determinism: the same seed, build and thread count give the same trajectory
+# (run with THREADS = 1 and 2: the parallel NLGS's partition depends on the
+# thread count only, never on timing).
 # Two runs of gouge-shear must end with the same state_hash (an FNV-1a hash of
 # every pose, velocity and wall position), and, on the reference build, with
 # the recorded one below.
@@ -12,7 +14,7 @@
 set(recorded_hash "${RECORDED}")
 foreach(run a b)
   file(REMOVE_RECURSE ${OUT}/${run})
-  execute_process(COMMAND ${EXE} --particles 80 --strain 0.04 --seed 3 --quiet --out ${OUT}/${run}
+  execute_process(COMMAND ${EXE} --particles 80 --strain 0.04 --seed 3 --quiet --threads ${THREADS} --out ${OUT}/${run}
                   RESULT_VARIABLE rc OUTPUT_QUIET)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "gouge-shear exited with ${rc}")
@@ -24,7 +26,7 @@ if(NOT hash_a STREQUAL hash_b)
   message(FATAL_ERROR "two identical runs differ: ${hash_a} and ${hash_b}")
 endif()
 message(STATUS "state hash ${hash_a}")
-if(REFERENCE_BUILD)
+if(REFERENCE_BUILD AND THREADS EQUAL 1)
   if(NOT hash_a STREQUAL recorded_hash)
     message(FATAL_ERROR "state hash ${hash_a} differs from the recorded ${recorded_hash} (see the comment in "
                         "tests/cli/determinism.cmake for when that is legitimate)")

@@ -15,7 +15,8 @@ expect_error "unknown option --frobnicate" --frobnicate 3
 expect_error "particles" --particles abc
 expect_error "strain" --strain 1e
 expect_error "needs a value" --particles
-expect_error "threads" --threads 2
+expect_error "threads" --threads 0
+expect_error "threads" --threads 65
 expect_error "inertial-number" --inertial-number 2
 expect_error "sides: 9 is not supported" --shape polygon --sides 9
 expect_error "sides" --shape polygon --sides 2

@@ -3,6 +3,7 @@
 // packing sheared fast. Each must give the right answer or fail loudly.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstring>
 #include <numbers>
 
 #include "gouge/collide/disk_disk.hpp"
@@ -12,6 +13,7 @@
 #include "gouge/scene/run_guard.hpp"
 #include "gouge/scene/shear_cell.hpp"
 #include "gouge/solver/moreau_jean.hpp"
+#include "gouge/solver/parallel_nlgs.hpp"
 
 using namespace gouge;
 
@@ -152,4 +154,65 @@ TEST_CASE("A jammed packing sheared fast: the run either converges or the guard 
     REQUIRE_FALSE(what.empty());
     CHECK(what.rfind("step ", 0) == 0);
     CHECK((what.find("beyond the bound") != std::string::npos || what.find("iteration cap") != std::string::npos));
+}
+
+TEST_CASE("Parallel NLGS: strips partition the contacts; 2 threads converge like 1 and repeat exactly", "[solver][parallel]") {
+    // a sheared cell's contacts, solved from the same state with 1 and 2 threads
+    ShearCellSettings s;
+    s.particles = 300;
+    s.strain = 0.01;
+    ShearCell<Disk, Coulomb> cell(s, Coulomb(0.4));
+    cell.compact();
+    cell.start_shear();
+    cell.shear_to(s.strain, [] { return true; });
+    const auto& sys = cell.system();
+    const auto& pairs = cell.stepper().pair_contacts();
+    const auto& walls = cell.stepper().wall_contacts();
+    const auto sched = strip_schedule(2, std::span<const Pose>(sys.pose), sys.box, 2.0 * 1.2 + 0.02, pairs, walls);
+    REQUIRE(sched.usable);
+    std::size_t listed = 0;
+    for (const auto& phase : sched.lists)
+        for (const auto& thread : phase)
+            for (const auto& group : thread) listed += group.size();
+    for (const auto& group : sched.serial) listed += group.size();
+    CHECK(listed == pairs.size() + walls.size());     // every contact exactly once
+    CHECK(sched.serial[0].empty());                   // no pair contact spans more than two strips
+    CHECK(sched.serial[1].size() == walls.size());    // the wall contacts are swept serially
+    // no two threads of one phase touch a body
+    for (int p = 0; p < 3; ++p) {
+        std::vector<int> owner(sys.particle_count(), -1);
+        for (int t = 0; t < 2; ++t)
+            for (auto c : sched.lists[p][t][0])
+                for (auto b : {pairs.rows[c].i, pairs.rows[c].j}) {
+                    REQUIRE((owner[b] == -1 || owner[b] == t));
+                    owner[b] = t;
+                }
+    }
+    // the same shear with 1 and 2 threads (and with 2 once more): iterations, accuracy, repeatability
+    auto shear = [&](int threads) {
+        ShearCellSettings t = s;
+        t.threads = threads;
+        t.strain = 0.02;
+        ShearCell<Disk, Coulomb> c(t, Coulomb(0.4));
+        c.compact();
+        c.start_shear();
+        double iterations = 0.0, converged = 0.0, error = 0.0;
+        int steps = 0;
+        c.shear_to(t.strain, [] { return true; }, [&](const CellSample& x, const auto&) {
+            iterations += x.report.solve.iterations;
+            converged += x.report.solve.converged;
+            error = std::max(error, x.report.natural_map_error);
+            ++steps;
+        });
+        return std::make_tuple(iterations / steps, converged / steps, error, c.state_hash());
+    };
+    const auto [i1, c1, e1, h1] = shear(1);
+    const auto [i2, c2, e2, h2] = shear(2);
+    const auto [i3, c3, e3, h3] = shear(2);
+    INFO("iterations per step: 1 thread " << i1 << ", 2 threads " << i2 << "; worst error " << e1 << ", " << e2);
+    CHECK(c2 >= c1 - 0.05);
+    CHECK(i2 < 1.5 * i1);  // Gauss-Seidel's convergence kept
+    CHECK(e2 < 10 * e1);
+    CHECK(h2 == h3);      // the same thread count repeats bit for bit
+    CHECK(h1 != h2);      // (the partition changes the sweep order)
 }

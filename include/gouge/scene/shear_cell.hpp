@@ -56,6 +56,7 @@ struct ShearCellSettings {
     int compaction_max_steps = 20000;  ///< cap on compaction steps
     double compaction_tolerance = 0.0;  ///< NLGS tolerance of the compaction; 0: `tolerance`
     std::uint64_t seed = 1;          ///< random seed
+    int threads = 1;                 ///< NLGS threads of the shear (the compaction is serial)
 
     /// Throws gouge::Error naming the first invalid setting.
     void validate() const {
@@ -134,6 +135,7 @@ public:
     /// steps. Returns the steps made.
     int compact(const std::function<void(int, double)>& progress = {}) {
         StepSettings st = step_settings();
+        st.threads = 1;
         st.restore_penetration = true;
         st.alert = std::max(5.0 * s_.alert, 0.2);  // the wall falls a quarter of it per step
         st.dt = compaction_dt * std::sqrt(s_.density / s_.pressure);  // independent of the shear's h
@@ -214,7 +216,7 @@ public:
     long shear_to(double strain, KeepGoing&& keep_going, Observers&&... observers) {
         long steps = 0;
         while (this->strain() < strain && keep_going()) {
-            const CellSample c = step();
+            [[maybe_unused]] const CellSample c = step();
             ++steps;
             (observers(c, *this), ...);
         }
@@ -326,6 +328,7 @@ private:
         st.theta = s_.theta;
         st.restore_penetration = s_.restore_penetration;
         st.overlap_correction = s_.overlap_correction;
+        st.threads = s_.threads;
         st.alert = s_.alert;
         st.nlgs.tolerance = s_.tolerance;
         st.nlgs.max_iterations = s_.max_iterations;

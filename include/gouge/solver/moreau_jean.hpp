@@ -19,6 +19,7 @@
 // a scene whose particles have no rolling friction carries no third unknown
 // for them.
 #include <chrono>
+#include <memory>
 #include <cmath>
 #include <string>
 #include <type_traits>
@@ -31,6 +32,7 @@
 #include "gouge/core/error.hpp"
 #include "gouge/solver/contact_group.hpp"
 #include "gouge/solver/nlgs.hpp"
+#include "gouge/solver/parallel_nlgs.hpp"
 #include "gouge/solver/step_report.hpp"
 #include "gouge/solver/system.hpp"
 
@@ -45,6 +47,7 @@ struct StepSettings {
     double overlap_correction = 0.0;   ///< β of the gap term β g/h of overlaps when not restore_penetration
     bool compute_error = true;         ///< natural-map error every step
     NlgsSettings nlgs;                 ///< tolerance and cap
+    int threads = 1;                   ///< NLGS threads (parallel_nlgs.hpp; 1: the serial sweep)
 
     /// Throws gouge::Error naming the first invalid setting.
     void validate() const {
@@ -54,6 +57,7 @@ struct StepSettings {
         require(overlap_correction >= 0.0 && overlap_correction <= 1.0, "step: the overlap correction must lie in [0, 1]");
         require(nlgs.tolerance > 0.0, "step: the solver tolerance must be positive");
         require(nlgs.max_iterations >= 1, "step: the iteration cap must be at least 1");
+        require(threads >= 1 && threads <= 256, "step: threads must lie in 1..256");
     }
 };
 
@@ -153,7 +157,18 @@ public:
         apply_impulses(walls_, std::span<BodyMotion>(sys.motion));
 
         // 4. NLGS
-        rep.solve = nlgs(std::span<BodyMotion>(sys.motion), settings_.nlgs, pairs_, walls_);
+        if (settings_.threads > 1) {
+            if (!team_) team_ = std::make_shared<ThreadTeam>(settings_.threads);
+            double reach = 0.0;
+            for (double b : bound_) reach = std::max(reach, b);
+            const StripSchedule sched = strip_schedule(settings_.threads, std::span<const Pose>(predicted_), sys.box,
+                                                       2.0 * reach + settings_.alert, pairs_, walls_);
+            rep.solve = sched.usable ? parallel_nlgs(*team_, sched, std::span<BodyMotion>(sys.motion), settings_.nlgs,
+                                                     pairs_, walls_)
+                                     : nlgs(std::span<BodyMotion>(sys.motion), settings_.nlgs, pairs_, walls_);
+        } else {
+            rep.solve = nlgs(std::span<BodyMotion>(sys.motion), settings_.nlgs, pairs_, walls_);
+        }
         const auto t3 = clock::now();
         rep.natural_map_error = settings_.compute_error
                                     ? natural_map_error(std::span<const BodyMotion>(sys.motion), pairs_, walls_)
@@ -237,6 +252,7 @@ private:
     PairLaw pair_law_;
     WallLaw wall_law_;
     StepSettings settings_;
+    std::shared_ptr<ThreadTeam> team_;  // the NLGS threads, made at the first step that needs them
     CellGrid grid_;
     std::vector<BodyMotion> old_;
     std::vector<Pose> predicted_;
