@@ -34,6 +34,8 @@ if(TARGET gouge-shear)
   add_test(NAME determinism.state_hash_2_threads COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gouge-shear>
            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/determinism-2 -DREFERENCE_BUILD=OFF -DTHREADS=2
            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.cmake)
+  # two NLGS threads want both cores to themselves (spinning barriers)
+  set_tests_properties(determinism.state_hash_2_threads PROPERTIES RUN_SERIAL TRUE)
   add_test(NAME determinism.state_hash COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gouge-shear>
            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/determinism -DREFERENCE_BUILD=${reference_build} -DTHREADS=1
            -DRECORDED=85e76f0071f018fd -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.cmake)
