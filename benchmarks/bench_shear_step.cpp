@@ -13,6 +13,7 @@
 namespace {
 
 int compaction_steps = 20000;  // cap on the (untimed) preparation
+int threads = 1;               // NLGS threads of the timed steps
 
 template <class S, class Law>
 void run(const std::string& shape, std::size_t n, double mu_r, Law law, int steps, double warmup,
@@ -20,6 +21,7 @@ void run(const std::string& shape, std::size_t n, double mu_r, Law law, int step
     gouge::ShearCellSettings s;
     s.particles = n;
     s.compaction_max_steps = compaction_steps;
+    s.threads = threads;
     s.compaction_tolerance = 1e-3;  // the preparation is not timed: a looser solve is enough
     gouge::ShearCell<S, Law> cell(s, law);
     cell.compact();
@@ -43,10 +45,10 @@ void run(const std::string& shape, std::size_t n, double mu_r, Law law, int step
     }
     const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double step_time = detect + build + solve + integrate;
-    fmt::print("{},{},{},{},{},{},{:.4f},{:.3f},{:.1f},{:.1f},{:.1f},{:.4g},{:.4f},{:.4f},{:.4f},{:.3f}\n", commit, machine,
+    fmt::print("{},{},{},{},{},{},{:.4f},{:.3f},{:.1f},{:.1f},{:.1f},{:.4g},{:.4f},{:.4f},{:.4f},{:.3f},{}\n", commit, machine,
                shape, n, mu_r, steps, total, steps / total, contacts / steps, side_side / steps, iters / steps,
                double(updates) / step_time, detect / step_time, build / step_time, solve / step_time,
-               double(converged) / steps);
+               double(converged) / steps, threads);
     std::fflush(stdout);
 }
 
@@ -65,6 +67,7 @@ int main(int argc, char** argv) {
         .option("sides", sides, "polygon sides (3, 4, 6 or 8)", 3, 8)
         .option("steps", steps, "timed steps", 1, 100000000)
         .option("warmup-strain", warmup, "strain sheared before timing", 0.0, 10.0)
+        .option("threads", threads, "NLGS threads", 1, 256)
         .option("compaction-steps", compaction_steps, "cap on the compaction steps of the preparation", 1, 1000000)
         .option("commit", commit, "commit measured (for the CSV)")
         .option("machine", machine, "machine measured (for the CSV)")
@@ -78,7 +81,7 @@ int main(int argc, char** argv) {
     if (header)
         fmt::print("commit,machine,shape,particles,mu_r,steps,seconds,steps_per_second,contacts,side_side_pairs,"
                    "iterations_per_step,contact_updates_per_second,detect_fraction,build_fraction,solve_fraction,"
-                   "converged_fraction\n");
+                   "converged_fraction,threads\n");
     const auto N = static_cast<std::size_t>(n);
     const gouge::Coulomb coulomb(0.4);
     if (shape == "polygon") {
