@@ -92,36 +92,51 @@ inline LocalProblem<D> local_problem(const ContactRow<D>& r, const BodyMotion& a
     return p;
 }
 
+/// The exact local solve of one contact at the current velocities, its
+/// impulse change pushed into the two bodies, and its share of the norms.
+template <ContactLaw L>
+inline void update_contact(ContactRow<L::dofs>& r, std::span<BodyMotion> motion, NormSums& sums) {
+    constexpr int D = L::dofs;
+    BodyMotion& a = motion[r.i];
+    BodyMotion& b = motion[r.j];
+    const LocalProblem<D> p = local_problem(r, a, b);
+    const LocalVector<D> R = L::solve(p);
+    LocalVector<D> dR;
+    double dU2 = 0.0, WR2 = 0.0;
+    for (int q = 0; q < D; ++q) dR[q] = R[q] - r.R[q];
+    for (int q = 0; q < D; ++q) {
+        double wr = 0.0, wdr = 0.0;
+        for (int c = 0; c < D; ++c) {
+            wr += r.W[q * D + c] * R[c];
+            wdr += r.W[q * D + c] * dR[c];
+        }
+        dU2 += wdr * wdr;  // the jump of U this update caused
+        WR2 += wr * wr;    // the velocity the impulse produces
+    }
+    r.R = R;
+    apply_impulse(r, dR, a, b);
+    sums.dU2 += dU2;
+    sums.WR2 += WR2;
+    sums.max_dU2 = std::max(sums.max_dU2, dU2);
+}
+
 /// One Gauss–Seidel sweep over a group, forward or backward.
 template <ContactLaw L>
 inline void sweep(ContactGroup<L>& g, std::span<BodyMotion> motion, bool forward, NormSums& sums) {
-    constexpr int D = L::dofs;
     const std::size_t n = g.rows.size();
-    for (std::size_t k = 0; k < n; ++k) {
-        ContactRow<D>& r = g.rows[forward ? k : n - 1 - k];
-        BodyMotion& a = motion[r.i];
-        BodyMotion& b = motion[r.j];
-        const LocalProblem<D> p = local_problem(r, a, b);
-        const LocalVector<D> R = L::solve(p);
-        LocalVector<D> dR;
-        double dU2 = 0.0, WR2 = 0.0;
-        for (int q = 0; q < D; ++q) dR[q] = R[q] - r.R[q];
-        for (int q = 0; q < D; ++q) {
-            double wr = 0.0, wdr = 0.0;
-            for (int c = 0; c < D; ++c) {
-                wr += r.W[q * D + c] * R[c];
-                wdr += r.W[q * D + c] * dR[c];
-            }
-            dU2 += wdr * wdr;  // the jump of U this update caused
-            WR2 += wr * wr;    // the velocity the impulse produces
-        }
-        r.R = R;
-        apply_impulse(r, dR, a, b);
-        sums.dU2 += dU2;
-        sums.WR2 += WR2;
-        sums.max_dU2 = std::max(sums.max_dU2, dU2);
-    }
+    for (std::size_t k = 0; k < n; ++k) update_contact<L>(g.rows[forward ? k : n - 1 - k], motion, sums);
     sums.count += n;
+}
+
+/// quad and maxm of one iteration's sums into `res`; whether they meet the tolerance.
+inline bool converged_norms(const NormSums& sums, NlgsResult& res, const NlgsSettings& s) {
+    if (sums.WR2 > 0.0) {
+        res.quad = std::sqrt(sums.dU2 / sums.WR2);
+        res.maxm = std::sqrt(sums.max_dU2 / (sums.WR2 / static_cast<double>(sums.count)));
+    } else {  // no impulse anywhere: converged iff nothing changed
+        res.quad = res.maxm = sums.dU2 > 0.0 ? INFINITY : 0.0;
+    }
+    return res.iterations >= s.min_iterations && res.quad < s.tolerance && res.maxm < 16.0 * s.tolerance;
 }
 
 /// Backward sweeps over the groups, last group first.
@@ -158,13 +173,7 @@ NlgsResult nlgs(std::span<BodyMotion> motion, const NlgsSettings& s, ContactGrou
         }
         res.iterations = it + 1;
         res.updates += contacts;
-        if (sums.WR2 > 0.0) {
-            res.quad = std::sqrt(sums.dU2 / sums.WR2);
-            res.maxm = std::sqrt(sums.max_dU2 / (sums.WR2 / static_cast<double>(sums.count)));
-        } else {  // no impulse anywhere: converged iff nothing changed
-            res.quad = res.maxm = sums.dU2 > 0.0 ? INFINITY : 0.0;
-        }
-        if (res.iterations >= s.min_iterations && res.quad < s.tolerance && res.maxm < 16.0 * s.tolerance) {
+        if (detail::converged_norms(sums, res, s)) {
             res.converged = true;
             break;
         }

@@ -117,32 +117,8 @@ namespace detail {
 template <ContactLaw L>
 inline void sweep_listed(ContactGroup<L>& g, const std::vector<std::uint32_t>& list, std::span<BodyMotion> motion,
                          bool forward, NormSums& sums) {
-    constexpr int D = L::dofs;
     const std::size_t n = list.size();
-    for (std::size_t k = 0; k < n; ++k) {
-        ContactRow<D>& r = g.rows[list[forward ? k : n - 1 - k]];
-        BodyMotion& a = motion[r.i];
-        BodyMotion& b = motion[r.j];
-        const LocalProblem<D> p = local_problem(r, a, b);
-        const LocalVector<D> R = L::solve(p);
-        LocalVector<D> dR;
-        double dU2 = 0.0, WR2 = 0.0;
-        for (int q = 0; q < D; ++q) dR[q] = R[q] - r.R[q];
-        for (int q = 0; q < D; ++q) {
-            double wr = 0.0, wdr = 0.0;
-            for (int c = 0; c < D; ++c) {
-                wr += r.W[q * D + c] * R[c];
-                wdr += r.W[q * D + c] * dR[c];
-            }
-            dU2 += wdr * wdr;
-            WR2 += wr * wr;
-        }
-        r.R = R;
-        apply_impulse(r, dR, a, b);
-        sums.dU2 += dU2;
-        sums.WR2 += WR2;
-        sums.max_dU2 = std::max(sums.max_dU2, dU2);
-    }
+    for (std::size_t k = 0; k < n; ++k) update_contact<L>(g.rows[list[forward ? k : n - 1 - k]], motion, sums);
     sums.count += n;
 }
 
@@ -260,13 +236,7 @@ NlgsResult parallel_nlgs(ThreadTeam& team, const StripSchedule& sched, std::span
         }
         res.iterations = it + 1;
         res.updates += contacts;
-        if (total.WR2 > 0.0) {
-            res.quad = std::sqrt(total.dU2 / total.WR2);
-            res.maxm = std::sqrt(total.max_dU2 / (total.WR2 / static_cast<double>(total.count)));
-        } else {
-            res.quad = res.maxm = total.dU2 > 0.0 ? INFINITY : 0.0;
-        }
-        if (res.iterations >= s.min_iterations && res.quad < s.tolerance && res.maxm < 16.0 * s.tolerance) {
+        if (detail::converged_norms(total, res, s)) {
             res.converged = true;
             break;
         }
