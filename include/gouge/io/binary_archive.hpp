@@ -4,12 +4,11 @@
 // the magic, the version, the length of every field and the checksum, so a
 // truncated or corrupted file is rejected with a message naming it instead of
 // being half read. Values are stored in this machine's byte order (a
-// checkpoint resumes on the machine and build that wrote it).
+// checkpoint resumes on the machine and build that wrote it). The checksum
+// is core/hash.hpp's FNV-1a.
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -17,16 +16,11 @@
 #include <fmt/format.h>
 
 #include "gouge/core/error.hpp"
+#include "gouge/core/hash.hpp"
 #include "gouge/io/atomic_file.hpp"
+#include "gouge/io/read_file.hpp"
 
 namespace gouge {
-
-/// FNV-1a 64-bit hash of bytes (Fowler, Noll & Vo).
-inline std::uint64_t fnv1a(const void* data, std::size_t n, std::uint64_t h = 1469598103934665603ull) {
-    const auto* p = static_cast<const unsigned char*>(data);
-    for (std::size_t k = 0; k < n; ++k) h = (h ^ p[k]) * 1099511628211ull;
-    return h;
-}
 
 /// Writes fields into a byte string.
 class ArchiveWriter {
@@ -68,11 +62,7 @@ class ArchiveReader {
 public:
     /// Opens `path`, checks magic, version, length and checksum.
     ArchiveReader(const std::filesystem::path& path, std::uint64_t magic, std::uint32_t version) : name_(path.string()) {
-        std::ifstream f(path, std::ios::binary);
-        require(static_cast<bool>(f), "cannot open " + name_);
-        std::ostringstream ss;
-        ss << f.rdbuf();
-        const std::string file = ss.str();
+        const std::string file = read_file(path);
         require(file.size() >= 28, name_ + ": not a checkpoint (too short: " + std::to_string(file.size()) + " bytes)");
         std::uint64_t m = 0, n = 0, sum = 0;
         std::uint32_t v = 0;

@@ -17,8 +17,6 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -26,6 +24,7 @@
 
 #include "gouge/core/error.hpp"
 #include "gouge/io/atomic_file.hpp"
+#include "gouge/io/read_file.hpp"
 
 namespace gouge {
 
@@ -199,11 +198,7 @@ inline Fc2dProblem parse_fc2d(std::string text, const std::string& name) {
 
 /// Reads a problem file; throws gouge::Error naming the file and the problem.
 inline Fc2dProblem read_fc2d(const std::filesystem::path& path) {
-    std::ifstream f(path, std::ios::binary);
-    require(static_cast<bool>(f), "cannot open " + path.string());
-    std::ostringstream ss;
-    ss << f.rdbuf();
-    return parse_fc2d(ss.str(), path.string());
+    return parse_fc2d(read_file(path), path.string());
 }
 
 /// The problem in the sparse-block text format (2×2 blocks), as Siconos reads it.

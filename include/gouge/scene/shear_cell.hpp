@@ -21,6 +21,7 @@
 
 #include "gouge/analysis/coordination.hpp"
 #include "gouge/analysis/stress.hpp"
+#include "gouge/core/hash.hpp"
 #include "gouge/collide/polygon_polygon.hpp"
 #include "gouge/law/coulomb.hpp"
 #include "gouge/law/rolling_friction.hpp"
@@ -269,19 +270,15 @@ public:
     }
     /// A hash of the state (poses, velocities, walls): equal hashes, equal trajectories.
     [[nodiscard]] std::uint64_t state_hash() const {
-        std::uint64_t h = 1469598103934665603ull;
-        auto mix = [&h](const void* p, std::size_t n) {
-            const auto* b = static_cast<const unsigned char*>(p);
-            for (std::size_t k = 0; k < n; ++k) h = (h ^ b[k]) * 1099511628211ull;
-        };
+        std::uint64_t h = fnv1a_basis;
         for (const auto& p : sys_.pose) {
             const double v[3] = {p.x.x(), p.x.y(), p.theta};
-            mix(v, sizeof v);
+            h = fnv1a(v, sizeof v, h);
         }
-        mix(sys_.motion.data(), sys_.motion.size() * sizeof(BodyMotion));
+        h = fnv1a(sys_.motion.data(), sys_.motion.size() * sizeof(BodyMotion), h);
         for (const auto& w : sys_.wall) {
             const double v[2] = {w.y, w.shift};
-            mix(v, sizeof v);
+            h = fnv1a(v, sizeof v, h);
         }
         return h;
     }
@@ -315,11 +312,8 @@ public:
 
 private:
     std::uint64_t radius_hash() const {
-        std::uint64_t h = 1469598103934665603ull;
-        for (const auto& sh : sys_.shape) {
-            const auto* b = reinterpret_cast<const unsigned char*>(&sh.radius);
-            for (std::size_t k = 0; k < sizeof(double); ++k) h = (h ^ b[k]) * 1099511628211ull;
-        }
+        std::uint64_t h = fnv1a_basis;
+        for (const auto& sh : sys_.shape) h = fnv1a(&sh.radius, sizeof sh.radius, h);
         return h;
     }
     StepSettings step_settings() const {

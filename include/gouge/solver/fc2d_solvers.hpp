@@ -34,6 +34,7 @@
 #include <string>
 
 #include "gouge/io/fc2d_problem.hpp"
+#include "gouge/law/cone_projection.hpp"
 
 namespace gouge {
 
@@ -68,15 +69,8 @@ inline double natural_map_norm(const Fc2dProblem& p, const Eigen::VectorXd& q, c
     double e = 0.0;
     for (int i = 0; i < p.contacts; ++i) {
         const double mu = p.mu[i], rn = r[2 * i], rt = r[2 * i + 1];
-        double yn = rn - (u[2 * i] + mu * std::abs(u[2 * i + 1])), yt = rt - u[2 * i + 1];
-        const double at = std::abs(yt);
-        if (mu * at <= -yn) {
-            yn = 0.0, yt = 0.0;  // polar cone: projects to the apex
-        } else if (at > mu * yn) {
-            yn = (mu * at + yn) / (mu * mu + 1.0);
-            yt = mu * yn * (yt > 0 ? 1.0 : (yt < 0 ? -1.0 : 0.0));
-        }
-        e += (rn - yn) * (rn - yn) + (rt - yt) * (rt - yt);
+        const auto y = project_on_friction_cone({rn - (u[2 * i] + mu * std::abs(u[2 * i + 1])), rt - u[2 * i + 1]}, mu);
+        e += (rn - y[0]) * (rn - y[0]) + (rt - y[1]) * (rt - y[1]);
     }
     return std::sqrt(e);
 }

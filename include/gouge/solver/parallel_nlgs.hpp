@@ -187,38 +187,28 @@ NlgsResult parallel_nlgs(ThreadTeam& team, const StripSchedule& sched, std::span
     bool forward = true;
     auto one_thread = [&](int t) {
         sums[t] = {};
-        auto phase = [&](int p) {
+        // one sweep over per-group lists (groups in reverse order when backward)
+        auto sweep_lists = [&](const std::vector<std::vector<std::uint32_t>>& per_group) {
             std::size_t gi = 0;
-            if (forward)
-                ((detail::sweep_listed(groups, sched.lists[p][t][gi++], motion, true, sums[t])), ...);
-            else {  // groups in reverse order too
+            if (forward) {
+                ((detail::sweep_listed(groups, per_group[gi++], motion, true, sums[t])), ...);
+            } else {
                 gi = sizeof...(L);
-                auto back = [&](auto& g) { detail::sweep_listed(g, sched.lists[p][t][--gi], motion, false, sums[t]); };
-                detail::reverse_each(back, groups...);
-            }
-        };
-        auto serial = [&] {
-            if (t != 0) return;
-            std::size_t gi = 0;
-            if (forward)
-                ((detail::sweep_listed(groups, sched.serial[gi++], motion, true, sums[t])), ...);
-            else {
-                gi = sizeof...(L);
-                auto back = [&](auto& g) { detail::sweep_listed(g, sched.serial[--gi], motion, false, sums[t]); };
+                auto back = [&](auto& g) { detail::sweep_listed(g, per_group[--gi], motion, false, sums[t]); };
                 detail::reverse_each(back, groups...);
             }
         };
         if (forward) {
             for (int p = 0; p < 3; ++p) {
-                phase(p);
+                sweep_lists(sched.lists[p][t]);
                 team.barrier();
             }
-            serial();
+            if (t == 0) sweep_lists(sched.serial);
         } else {
-            serial();
+            if (t == 0) sweep_lists(sched.serial);
             team.barrier();
             for (int p = 2; p >= 0; --p) {
-                phase(p);
+                sweep_lists(sched.lists[p][t]);
                 if (p > 0) team.barrier();
             }
         }
