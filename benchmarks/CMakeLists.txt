@@ -22,3 +22,7 @@ if(TARGET box2d::box2d)
   add_executable(gouge-bench-box2d bench_box2d.cpp)
   target_link_libraries(gouge-bench-box2d PRIVATE gouge::gouge gouge_project_options box2d::box2d)
 endif()
+
+# micro-benchmarks: broad phase, narrow phase per shape pair, local solve per law, one sweep, a step against N
+add_executable(gouge-bench-micro bench_micro.cpp)
+target_link_libraries(gouge-bench-micro PRIVATE gouge::gouge gouge_project_options)

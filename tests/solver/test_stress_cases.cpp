@@ -168,7 +168,7 @@ TEST_CASE("Parallel NLGS: strips partition the contacts; 2 threads converge like
     const auto& sys = cell.system();
     const auto& pairs = cell.stepper().pair_contacts();
     const auto& walls = cell.stepper().wall_contacts();
-    const auto sched = strip_schedule(2, std::span<const Pose>(sys.pose), sys.box, 2.0 * 1.2 + 0.02, pairs, walls);
+    const auto sched = strip_schedule(2, std::span<const Pose>(sys.pose), std::span<const BodyMotion>(sys.motion), sys.box, 2.0 * 1.2 + 0.02, pairs, walls);
     REQUIRE(sched.usable);
     std::size_t listed = 0;
     for (const auto& phase : sched.lists)
@@ -177,16 +177,38 @@ TEST_CASE("Parallel NLGS: strips partition the contacts; 2 threads converge like
     for (const auto& group : sched.serial) listed += group.size();
     CHECK(listed == pairs.size() + walls.size());     // every contact exactly once
     CHECK(sched.serial[0].empty());                   // no pair contact spans more than two strips
-    CHECK(sched.serial[1].size() == walls.size());    // the wall contacts are swept serially
-    // no two threads of one phase touch a body
+    CHECK(sched.serial[1].empty());                   // no particle touches both walls
+    // the fixed bottom wall's contacts go with their particle's strip, the free top wall's to one thread
+    const std::uint32_t bottom = sys.wall_body(0), top = sys.wall_body(1);
+    REQUIRE(sched.fixed[bottom]);
+    REQUIRE_FALSE(sched.fixed[top]);
+    std::size_t bottom_in_phase0 = 0, top_in_phase2 = 0;
+    for (int t = 0; t < 2; ++t) {
+        for (auto c : sched.lists[0][t][1]) bottom_in_phase0 += walls.rows[c].j == bottom;
+        for (auto c : sched.lists[2][t][1]) top_in_phase2 += walls.rows[c].j == top;
+    }
+    std::size_t on_bottom = 0;
+    for (const auto& r : walls.rows) on_bottom += r.j == bottom;
+    CHECK(bottom_in_phase0 == on_bottom);
+    CHECK(top_in_phase2 == walls.size() - on_bottom);
+    // no two threads of one phase write a body (a fixed wall is never written: each thread has a copy)
     for (int p = 0; p < 3; ++p) {
-        std::vector<int> owner(sys.particle_count(), -1);
-        for (int t = 0; t < 2; ++t)
-            for (auto c : sched.lists[p][t][0])
-                for (auto b : {pairs.rows[c].i, pairs.rows[c].j}) {
-                    REQUIRE((owner[b] == -1 || owner[b] == t));
-                    owner[b] = t;
-                }
+        std::vector<int> owner(sys.motion.size(), -1);
+        for (int t = 0; t < 2; ++t) {
+            auto claim = [&](std::uint32_t b) {
+                if (sched.fixed[b]) return;
+                REQUIRE((owner[b] == -1 || owner[b] == t));
+                owner[b] = t;
+            };
+            for (auto c : sched.lists[p][t][0]) {
+                claim(pairs.rows[c].i);
+                claim(pairs.rows[c].j);
+            }
+            for (auto c : sched.lists[p][t][1]) {
+                claim(walls.rows[c].i);
+                claim(walls.rows[c].j);
+            }
+        }
     }
     // the same shear with 1 and 2 threads (and with 2 once more): iterations, accuracy, repeatability
     auto shear = [&](int threads) {

@@ -90,21 +90,34 @@ struct ContactGroup {
         key.push_back(contact_key(f.i, f.j, f.feature));
     }
 
+    /// The impulses by contact key, sorted by key: all the next step's warm
+    /// start needs of this one (24 or 32 bytes a contact, not the row's 128+).
+    using Impulses = std::vector<std::pair<std::uint64_t, LocalVector<L::dofs>>>;
+    void impulses_by_key(Impulses& out) const {
+        out.resize(rows.size());
+        for (std::size_t c = 0; c < rows.size(); ++c) out[c] = {key[c], rows[c].R};
+        std::sort(out.begin(), out.end());  // keys are unique; ties would be ordered by R: deterministic
+    }
+
     /// Sets the impulses of contacts present in `previous` (same key) to their
     /// values there; the others start at zero. Returns how many were found.
-    std::size_t warm_start_from(const ContactGroup& previous) {
-        std::vector<std::pair<std::uint64_t, std::uint32_t>> index(previous.size());
-        for (std::uint32_t k = 0; k < previous.size(); ++k) index[k] = {previous.key[k], k};
-        std::sort(index.begin(), index.end());
+    std::size_t warm_start_from(const Impulses& previous) {
         std::size_t found = 0;
         for (std::size_t c = 0; c < rows.size(); ++c) {
-            auto it = std::lower_bound(index.begin(), index.end(), std::make_pair(key[c], std::uint32_t{0}));
-            if (it != index.end() && it->first == key[c]) {
-                rows[c].R = previous.rows[it->second].R;
+            auto it = std::lower_bound(previous.begin(), previous.end(), key[c],
+                                       [](const auto& e, std::uint64_t k) { return e.first < k; });
+            if (it != previous.end() && it->first == key[c]) {
+                rows[c].R = it->second;
                 ++found;
             }
         }
         return found;
+    }
+    /// The same from another group.
+    std::size_t warm_start_from(const ContactGroup& previous) {
+        Impulses p;
+        previous.impulses_by_key(p);
+        return warm_start_from(p);
     }
 };
 

@@ -8,9 +8,9 @@
 //
 // One step of size h (physics.md §4):
 //   1. predicted configuration x_m = x + (1 − θ) h v; broad phase (CellGrid),
-//      narrow phase (collide overloads, found by ADL) → contact frames;
-//   2. contact rows: W blocks, gap terms max(g, 0)/h, warm start from the
-//      previous step's impulses of persistent contacts;
+//      narrow phase (collide overloads, found by ADL) → contact frames, each
+//      turned at once into a contact row (W block, gap term β g/h or g/h);
+//   2. warm start from the previous step's impulses of persistent contacts;
 //   3. free velocity v_free = v + h M⁻¹ F_ext, plus the warm-start impulses;
 //   4. NLGS (nlgs.hpp) to tolerance or cap; the natural-map error;
 //   5. v ← v_free + M⁻¹ H R (already done by the NLGS), and
@@ -94,12 +94,12 @@ public:
             centre_[i] = predicted_[i].x;
             bound_[i] = sys.shape[i].bounding_radius();
         }
-        std::swap(pairs_, previous_pairs_);
-        std::swap(walls_, previous_walls_);
+        pairs_.impulses_by_key(previous_pairs_);
+        walls_.impulses_by_key(previous_walls_);
         pairs_.clear();
         walls_.clear();
-        frames_.clear();
-        wall_frames_.clear();
+        // the narrow phase's frames go straight into contact rows (no frame array is kept)
+        const double beta = settings_.restore_penetration ? 1.0 : settings_.overlap_correction;
         std::size_t side_side = 0;
         grid_.build(centre_, bound_, sys.box, settings_.alert);
         grid_.for_each_pair([&](std::uint32_t i, std::uint32_t j, const Vec2& d) {
@@ -110,7 +110,7 @@ public:
                 ContactFrame f = fp.frame[k];
                 f.i = i;
                 f.j = j;
-                frames_.push_back(f);
+                pairs_.add(f, pair_law_, sys.motion, h, beta);
             }
             side_side += fp.count == 2;
         });
@@ -125,17 +125,13 @@ public:
                     ContactFrame f = fp.frame[c];
                     f.i = i;
                     f.j = body;
-                    wall_frames_.push_back(f);
+                    walls_.add(f, wall_law_, sys.motion, h, beta);
                 }
             }
         }
         const auto t1 = clock::now();
 
-        // 2. contact rows and warm start
-        const double beta = settings_.restore_penetration ? 1.0 : settings_.overlap_correction;
-        for (const auto& f : frames_) pairs_.add(f, pair_law_, sys.motion, h, beta);
-        for (const auto& f : wall_frames_)
-            walls_.add(f, wall_law_, sys.motion, h, beta);
+        // 2. warm start
         rep.persistent_contacts = pairs_.warm_start_from(previous_pairs_) + walls_.warm_start_from(previous_walls_);
         rep.pair_contacts = pairs_.size();
         rep.side_side_pairs = side_side;
@@ -161,7 +157,8 @@ public:
             if (!team_) team_ = std::make_shared<ThreadTeam>(settings_.threads);
             double reach = 0.0;
             for (double b : bound_) reach = std::max(reach, b);
-            const StripSchedule sched = strip_schedule(settings_.threads, std::span<const Pose>(predicted_), sys.box,
+            const StripSchedule sched = strip_schedule(settings_.threads, std::span<const Pose>(predicted_),
+                                                       std::span<const BodyMotion>(sys.motion), sys.box,
                                                        2.0 * reach + settings_.alert, pairs_, walls_);
             rep.solve = sched.usable ? parallel_nlgs(*team_, sched, std::span<BodyMotion>(sys.motion), settings_.nlgs,
                                                      pairs_, walls_)
@@ -258,9 +255,10 @@ private:
     std::vector<Pose> predicted_;
     std::vector<Vec2> centre_;
     std::vector<double> bound_;
-    std::vector<ContactFrame> frames_, wall_frames_;
-    ContactGroup<PairLaw> pairs_, previous_pairs_;
-    ContactGroup<WallLaw> walls_, previous_walls_;
+    ContactGroup<PairLaw> pairs_;
+    ContactGroup<WallLaw> walls_;
+    typename ContactGroup<PairLaw>::Impulses previous_pairs_;  // the last step's impulses, for the warm start
+    typename ContactGroup<WallLaw>::Impulses previous_walls_;
 };
 
 }  // namespace gouge

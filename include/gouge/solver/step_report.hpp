@@ -17,8 +17,8 @@ struct StepReport {
     std::size_t active_contacts = 0;   ///< contact points with r_n > 0
     std::size_t persistent_contacts = 0;  ///< warm-started from the previous step
     double max_overlap = 0.0;          ///< max(−g) at the predicted configuration
-    double seconds_detect = 0.0;       ///< broad and narrow phase
-    double seconds_build = 0.0;        ///< contact rows, W blocks, warm start
+    double seconds_detect = 0.0;       ///< broad and narrow phase, each frame turned into its contact row
+    double seconds_build = 0.0;        ///< warm start from the last step's impulses
     double seconds_solve = 0.0;        ///< NLGS
     double seconds_integrate = 0.0;    ///< velocities, positions, error measure
 };
