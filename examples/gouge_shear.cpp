@@ -167,7 +167,8 @@ int run(const Options& o, Law law) {
                           "thickness", "coordination", "coordination_backbone", "floating_fraction", "iterations",
                           "converged", "quad", "maxm", "natural_map_error", "natural_map_error_walls", "contacts", "active_contacts",
                           "max_overlap", "inertial_number", "a_c", "a_n", "a_t", "theta_c", "theta_n",
-                          "theta_t", "harmonic_q_over_p", "a_c_fit", "a_n_fit", "a_t_fit", "mean_normal_force"});
+                          "theta_t", "harmonic_q_over_p", "a_c_fit", "a_n_fit", "a_t_fit", "mean_normal_force",
+                          "kinetic_energy"});
     gouge::ForcePdf pdf;
     std::optional<gouge::VtkSeries> vtk;
     if (o.vtk_every > 0) vtk.emplace(dir / "vtk");
@@ -210,9 +211,18 @@ int run(const Options& o, Law law) {
         st.side_side += r.side_side_pairs;
         st.max_overlap = std::max(st.max_overlap, r.max_overlap);
     };
-    auto time_series = [&](const gouge::CellSample& c, const auto&) {
+    auto time_series = [&](const gouge::CellSample& c, const auto& sc) {
         if (st.step % sample_every != 0) return;
         const auto& r = c.report;
+        // kinetic energy of the particles, ½ Σ (m v² + I ω²), per unit cell area, in σ_n units
+        const auto& sys = sc.system();
+        double kinetic = 0.0;
+        for (std::size_t i = 0; i < sys.particle_count(); ++i) {
+            const auto& m = sys.motion[i];
+            kinetic += 0.5 * sys.mass[i] * (m.vx * m.vx + m.vy * m.vy + sys.shape[i].inertia_per_mass() * m.w * m.w);
+        }
+        kinetic /= c.thickness * cell.width() * s.pressure;
+        series["ke"].push_back(kinetic);
         series["strain"].push_back(c.strain);
         series["qp"].push_back(c.inv.q_over_p);
         series["nu"].push_back(c.solid_fraction);
@@ -242,7 +252,7 @@ int run(const Options& o, Law law) {
                  double(r.solve.converged), r.solve.quad, r.solve.maxm, r.natural_map_error,
                  r.natural_map_error_walls, double(r.pair_contacts + r.wall_contacts), double(r.active_contacts),
                  r.max_overlap, c.inertial_number, a.a_c, a.a_n, a.a_t, a.theta_c, a.theta_n, a.theta_t,
-                 a.harmonic_q_over_p(), af.a_c, af.a_n, af.a_t, a.mean_fn});
+                 a.harmonic_q_over_p(), af.a_c, af.a_n, af.a_t, a.mean_fn, kinetic});
     };
     auto snapshots = [&](const gouge::CellSample& c, const auto& sc) {
         if (vtk && st.step % o.vtk_every == 0)
@@ -297,6 +307,15 @@ int run(const Options& o, Law law) {
     j["coordination_backbone"] = stat("zb");
     j["floating_fraction"] = stat("fl");
     j["inertial_number"] = stat("inum");
+    j["kinetic_energy"] = stat("ke");
+    {  // growth of the kinetic energy: mean over the last quarter of the strain / mean over the second quarter
+        const auto late = gouge::statistics_from(series["strain"], series["ke"], 0.75 * s.strain);
+        const auto early = gouge::statistics_from(series["strain"], series["ke"], 0.25 * s.strain);
+        // early covers [1/4, 1]: the second quarter's mean follows from the two means
+        const double n_late = double(late.samples), n_early = double(early.samples);
+        const double second = n_early > n_late ? (early.mean * n_early - late.mean * n_late) / (n_early - n_late) : NAN;
+        j["kinetic_energy_growth"] = second > 0.0 ? late.mean / second : NAN;
+    }
     j["sigma_yy"] = stat("syy");
     j["sigma_xy"] = stat("sxy");
     j["wall_sigma_yy"] = stat("wsyy");
