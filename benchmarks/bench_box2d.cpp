@@ -10,7 +10,7 @@
 // (gouge has no vertical walls); Box2D disks/polygons carry its linear slop
 // (0.005 m) and Baumgarte-style position correction, gouge none.
 // Usage: gouge-bench-box2d [--particles N] [--shape disk|octagon] [--iterations K] [--steps S] [--warmup S]
-//                          [--commit C] [--machine M] [--header]
+//                          [--threads T] [--commit C] [--machine M] [--header]
 #include <box2d/box2d.h>
 
 #include <chrono>
@@ -50,7 +50,7 @@ struct Result {
 };
 
 template <class S>
-Result run_gouge(const Scene& sc, int iterations, int warm, int steps, double dt) {
+Result run_gouge(const Scene& sc, int iterations, int warm, int steps, double dt, int threads) {
     gouge::System<S> sys;
     sys.box = gouge::PeriodicBox{sc.L};
     sys.gravity = {0.0, -10.0};
@@ -63,6 +63,7 @@ Result run_gouge(const Scene& sc, int iterations, int warm, int steps, double dt
     st.compute_error = false;
     st.nlgs.tolerance = 1e-300;  // never exits early: exactly `iterations` sweeps
     st.nlgs.max_iterations = iterations;
+    st.threads = threads;
     gouge::MoreauJean<S, gouge::Coulomb, gouge::Coulomb> stepper(gouge::Coulomb(0.4), gouge::Coulomb(0.4), st);
     for (int k = 0; k < warm; ++k) stepper.step(sys);
     Result r;
@@ -134,7 +135,7 @@ Result run_box2d(const Scene& sc, bool octagon, int iterations, int warm, int st
 
 int main(int argc, char** argv) {
     long long particles = 2000;
-    int iterations = 50, steps = 200, warm = 300;
+    int iterations = 50, steps = 200, warm = 300, threads = 1;
     std::string shape = "disk", commit = "unknown", machine = "unknown";
     bool header = false;
     gouge::CommandLine cli("gouge-bench-box2d", "gouge and Box2D on the same settling box, side by side.");
@@ -143,6 +144,7 @@ int main(int argc, char** argv) {
         .option("iterations", iterations, "solver iterations per step (both engines)", 1, 100000)
         .option("steps", steps, "timed steps", 1, 1000000)
         .option("warmup", warm, "untimed settling steps before", 0, 1000000)
+        .option("threads", threads, "gouge's NLGS threads (Box2D 2.4 steps on one)", 1, 64)
         .option("commit", commit, "commit measured")
         .option("machine", machine, "machine measured on")
         .flag("header", header, "print the CSV header first");
@@ -164,9 +166,10 @@ int main(int argc, char** argv) {
     };
     const bool oct = shape == "octagon";
     print("box2d-2.4", run_box2d(sc, oct, iterations, warm, steps, dt));
+    const std::string engine = threads == 1 ? "gouge" : fmt::format("gouge-{}-threads", threads);
     if (oct)
-        print("gouge", run_gouge<gouge::RegularPolygon<8>>(sc, iterations, warm, steps, dt));
+        print(engine.c_str(), run_gouge<gouge::RegularPolygon<8>>(sc, iterations, warm, steps, dt, threads));
     else
-        print("gouge", run_gouge<gouge::Disk>(sc, iterations, warm, steps, dt));
+        print(engine.c_str(), run_gouge<gouge::Disk>(sc, iterations, warm, steps, dt, threads));
     return 0;
 }

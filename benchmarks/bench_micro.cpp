@@ -4,7 +4,8 @@
 //   narrow   collide() per shape pair (disk, 3-, 4-, 6-, 8-gon, and walls), ns per pair
 //   local    the exact local solve per law (Coulomb, rolling friction, rough wall), ns per solve
 //   sweep    one NLGS sweep over a sheared cell's contacts, ns per contact (1 and 2 threads)
-//   step     one full step against N = 1e3 ... 1e5 particles, with memory per particle
+//   step     one full step against N = 1e3 ... 1e5 particles, with the heap bytes per particle
+//            (system and stepper, all their arrays at their capacities)
 //
 // The packings: a 1000-disk shear cell is compacted and sheared a little
 // (untimed); for N = k·1000 it is tiled k times along the periodic x axis, so
@@ -16,7 +17,7 @@
 // Prints CSV rows: commit,machine,benchmark,case,particles,threads,metric,value
 // Usage: gouge-bench-micro [--only NAME] [--max-particles N] [--commit C] [--machine M] [--header]
 #include <chrono>
-#include <fstream>
+#include <malloc.h>
 #include <iostream>
 #include <random>
 #include <string>
@@ -40,12 +41,11 @@ double seconds_since(clock_type::time_point t0) {
     return std::chrono::duration<double>(clock_type::now() - t0).count();
 }
 
-/// Resident memory of this process in bytes (Linux /proc/self/statm).
-double resident_bytes() {
-    std::ifstream f("/proc/self/statm");
-    double pages = 0, resident = 0;
-    f >> pages >> resident;
-    return resident * 4096.0;
+/// Heap bytes in use (glibc's mallinfo2: small blocks plus mmapped ones): the
+/// difference over a scope is what its live objects hold, capacity slack included.
+double heap_bytes_in_use() {
+    const struct mallinfo2 m = mallinfo2();
+    return static_cast<double>(m.uordblks + m.hblkhd);
 }
 
 /// Runs f repeatedly for at least `budget` seconds; returns seconds per call.
@@ -228,7 +228,7 @@ void steps_against_n(const DiskCell& base, std::size_t max_n) {
         const std::size_t n = static_cast<std::size_t>(k) * base.system().particle_count();
         if (n > max_n) break;
         for (int threads : {1, 2}) {
-            const double before = resident_bytes();
+            const double before = heap_bytes_in_use();
             auto sys = tiled(base.system(), k);
             auto st = settings;
             st.threads = threads;
@@ -246,14 +246,14 @@ void steps_against_n(const DiskCell& base, std::size_t max_n) {
                 updates += static_cast<double>(r.solve.updates);
                 contacts += static_cast<double>(r.pair_contacts + r.wall_contacts);
             }
-            const double per_particle = (resident_bytes() - before) / static_cast<double>(n);
+            const double per_particle = (heap_bytes_in_use() - before) / static_cast<double>(n);
             row("step", "disk-tiled", n, threads, "seconds_per_step", total / steps);
             row("step", "disk-tiled", n, threads, "iterations_per_step", iterations / steps);
             row("step", "disk-tiled", n, threads, "contacts_per_particle", contacts / steps / static_cast<double>(n));
             row("step", "disk-tiled", n, threads, "ns_per_contact_update", total / updates * 1e9);
             row("step", "disk-tiled", n, threads, "detect_fraction", detect / total);
             row("step", "disk-tiled", n, threads, "solve_fraction", solve / total);
-            if (threads == 1) row("step", "disk-tiled", n, threads, "resident_bytes_per_particle", per_particle);
+            row("step", "disk-tiled", n, threads, "heap_bytes_per_particle", per_particle);
         }
     }
 }

@@ -1,12 +1,15 @@
 // gouge-shear: a polydisperse disk packing sheared between rough walls at
 // constant confining stress, periodic in x (the cell of Estrada et al. 2011).
-// Writes summary.json, timeseries.csv, pdf.csv, network.svg and network.png to
+// Writes summary.json, timeseries.csv, pdf.csv, network.svg and network.png (and,
+// with --fc2d-at, Siconos fc2d problems of chosen steps) to
 // --out, and VTK snapshots to --out/vtk every --vtk-every steps.
 #include <atomic>
 #include <chrono>
 #include <csignal>
 #include <filesystem>
+#include <algorithm>
 #include <array>
+#include <charconv>
 #include <iostream>
 #include <map>
 
@@ -14,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "gouge/gouge.hpp"
+#include "gouge/io/fc2d_export.hpp"
 #include "gouge/io/png_network.hpp"
 
 namespace {
@@ -28,6 +32,7 @@ struct Options {
     std::string shape = "disk";
     int sides = 6;
     long vtk_every = 0;
+    std::vector<long> fc2d_at;  // shear steps whose pair problem is written in Siconos's fc2d format
     long checkpoint_every = 2000;
     long stop_after_steps = 0;
     bool resume = false;
@@ -272,13 +277,23 @@ int run(const Options& o, Law law) {
                    r.pair_contacts + r.wall_contacts, rate, duration(std::max(0.0, eta)));
         std::fflush(stdout);
     };
+    auto fc2d_export = [&](const gouge::CellSample&, const auto& sc) {
+        if constexpr (Law::dofs == 2) {
+            if (std::find(o.fc2d_at.begin(), o.fc2d_at.end(), st.step) == o.fc2d_at.end()) return;
+            const auto file = dir / fmt::format("fc2d_step_{:06d}.dat", st.step);
+            gouge::write_fc2d(gouge::fc2d_problem_of(sc.stepper().pair_contacts(),
+                                                     std::span<const gouge::BodyMotion>(sc.system().motion)),
+                              file);
+            if (!o.quiet) fmt::print("  wrote {}\n", file.string());
+        }
+    };
     auto checkpoints = [&](const gouge::CellSample&, const auto&) {
         if (o.checkpoint_every > 0 && st.step % o.checkpoint_every == 0) write_checkpoint();
         if (o.stop_after_steps > 0 && st.step >= o.stop_after_steps) stop_requested = true;  // a simulated interruption
     };
     try {
         cell.shear_to(s.strain, [] { return !stop_requested; }, solver_statistics, time_series, snapshots, progress,
-                      gouge::RunGuard(o.guard, st.step), checkpoints);
+                      fc2d_export, gouge::RunGuard(o.guard, st.step), checkpoints);
         if (stop_requested) {
             status = "interrupted";
             message = "stopped by a signal";
@@ -464,6 +479,7 @@ int main(int argc, char** argv) {
     auto& c = o.cell;
     long long particles = static_cast<long long>(c.particles);
     long long seed = static_cast<long long>(c.seed);
+    std::string fc2d_at;
     gouge::CommandLine cli("gouge-shear",
                            "Simple shear of polydisperse disks by contact dynamics (Moreau-Jean, NLGS).\n"
                            "Lengths in nominal diameters d, stresses in sigma_n units, density 1.");
@@ -499,6 +515,8 @@ int main(int argc, char** argv) {
                 "stop as if interrupted after K shear steps (tests of --resume; 0: never)", 0, 1000000000)
         .flag("resume", o.resume, "continue the run whose checkpoint.bin is in --out (same options)")
         .option("vtk-every", o.vtk_every, "write VTK snapshots every K steps (0: none)", 0, 1000000000)
+        .option("fc2d-at", fc2d_at, "write the pair contacts' problem of these shear steps (K[,K...]) as "
+                "Siconos fc2d files fc2d_step_K.dat (Coulomb law only)")
         .option("pdf-alpha-from", o.pdf.alpha_from, "force PDF: power-law fit range start (f/<f>)", 1e-6, 1.0)
         .option("pdf-alpha-to", o.pdf.alpha_to, "force PDF: power-law fit range end", 1e-6, 1.0)
         .option("pdf-beta-from", o.pdf.beta_from, "force PDF: exponential fit range start", 0.0, 100.0)
@@ -523,6 +541,21 @@ int main(int argc, char** argv) {
             throw gouge::UsageError("--pdf-alpha-from must be below --pdf-alpha-to");
         if (o.pdf.beta_from >= o.pdf.beta_to) throw gouge::UsageError("--pdf-beta-from must be below --pdf-beta-to");
         if (cli.given("sides") && o.shape != "polygon") throw gouge::UsageError("--sides needs --shape polygon");
+        if (!fc2d_at.empty()) {
+            if (o.mu_r > 0.0)
+                throw gouge::UsageError("--fc2d-at: fc2d problems have no rolling unknown; use it with --mu-r 0");
+            std::size_t at = 0;
+            while (at <= fc2d_at.size()) {
+                const std::size_t comma = std::min(fc2d_at.find(',', at), fc2d_at.size());
+                const std::string item = fc2d_at.substr(at, comma - at);
+                long k = 0;
+                const auto r = std::from_chars(item.data(), item.data() + item.size(), k);
+                if (item.empty() || r.ec != std::errc() || r.ptr != item.data() + item.size() || k < 1)
+                    throw gouge::UsageError(fmt::format("--fc2d-at: '{}' is not a step number >= 1", item));
+                o.fc2d_at.push_back(k);
+                at = comma + 1;
+            }
+        }
         c.validate();
     } catch (const std::runtime_error& e) {  // gouge::UsageError and gouge::Error: bad input
         fmt::print(stderr, "gouge-shear: error: {}\n", e.what());

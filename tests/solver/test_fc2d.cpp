@@ -8,7 +8,9 @@
 #include <fstream>
 #include <sstream>
 
+#include "gouge/io/fc2d_export.hpp"
 #include "gouge/io/fc2d_problem.hpp"
+#include "gouge/scene/shear_cell.hpp"
 #include "gouge/solver/fc2d_solvers.hpp"
 
 using namespace gouge;
@@ -205,4 +207,55 @@ TEST_CASE("fc2d diagnosis: the rounded granular W are indefinite, the slider-cra
     CHECK(wall.asymmetry == 0.0);
     CHECK(diagnose_fc2d(read_fc2d(data_dir / "fc2d_granularflowonwall_00667_00000.dat")).negative_eigenvalues == 0);
     CHECK(diagnose_fc2d(read_fc2d(data_dir / "FC2D_SliderCrankLagrangian00000.dat")).asymmetry > 1e-8);
+}
+
+TEST_CASE("fc2d export: a shear-cell step is an fc2d problem that gouge's impulses solve", "[fc2d][io]") {
+    ShearCellSettings s;
+    s.particles = 150;
+    s.tolerance = 1e-6;
+    ShearCell<Disk, Coulomb> cell(s, Coulomb(0.4));
+    cell.compact();
+    cell.start_shear();
+    for (int k = 0; k < 20; ++k) cell.step();
+    const auto& pairs = cell.stepper().pair_contacts();
+    const auto& motion = cell.system().motion;
+    const Fc2dProblem p = fc2d_problem_of(pairs, std::span<const BodyMotion>(motion));
+    REQUIRE(p.contacts == static_cast<int>(pairs.size()));
+    REQUIRE(p.contacts > 100);
+    // the diagonal blocks are the NLGS's Delassus blocks, W is symmetric
+    const Eigen::SparseMatrix<double> W = p.W;
+    double worst = 0.0;
+    for (int a = 0; a < p.contacts; ++a)
+        for (int x = 0; x < 2; ++x)
+            for (int y = 0; y < 2; ++y)
+                worst = std::max(worst, std::abs(W.coeff(2 * a + x, 2 * a + y) - pairs.rows[a].W[2 * x + y]));
+    CHECK(worst < 1e-12);
+    CHECK((W - Eigen::SparseMatrix<double>(W.transpose())).norm() < 1e-13 * W.norm());
+    // u = W R + q is every contact's local velocity at the step's end
+    const Eigen::VectorXd R = fc2d_impulses_of(pairs);
+    const Eigen::VectorXd u = p.W * R + p.q;
+    double du = 0.0, scale = 0.0;
+    for (int a = 0; a < p.contacts; ++a) {
+        const auto& r = pairs.rows[a];
+        const auto U = detail::current_local_velocity(r, motion[r.i], motion[r.j]);
+        du = std::max({du, std::abs(u[2 * a] - U[0]), std::abs(u[2 * a + 1] - U[1])});
+        scale = std::max({scale, std::abs(U[0]), std::abs(U[1])});
+    }
+    CHECK(du < 1e-10 * scale);
+    // gouge's impulses solve it to about the NLGS tolerance; the fc2d solver from zero to 1e-8
+    Eigen::VectorXd ignored;
+    const double err = fc2d::natural_map_norm(p, p.q, R, ignored) / p.q.norm();
+    INFO("natural-map error of the NLGS impulses " << err);
+    CHECK(err < 1e-3);
+    Eigen::VectorXd r;
+    Fc2dSettings fs;
+    fs.tolerance = 1e-8;
+    const auto rep = solve_fc2d<Fc2dActiveSetNewton>(p, r, fs);
+    INFO("from zero: " << rep.relative_error << " in " << rep.iterations << " iterations");
+    CHECK(rep.relative_error <= 1e-8);
+    // the text round trip keeps every digit
+    const Fc2dProblem back = parse_fc2d(format_fc2d(p), "exported.dat");
+    CHECK((Eigen::SparseMatrix<double>(back.W) - W).norm() == 0.0);
+    CHECK((back.q - p.q).norm() == 0.0);
+    CHECK((back.mu - p.mu).norm() == 0.0);
 }
