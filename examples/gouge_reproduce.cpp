@@ -52,6 +52,7 @@ struct Options {
     double strain = 5.0;
     double mu_s = 0.4;
     int jobs = 0;
+    int threads = 1;
     std::string out = "reproduce-out";
     std::string shear_exe;
     std::string shear_args;
@@ -130,6 +131,7 @@ std::vector<std::string> command_of(const Options& o, const Case& c) {
         a.insert(a.end(), {"--shape", "polygon", "--sides", std::to_string(c.sides)});
     }
     a.insert(a.end(), {"--overlap-correction", fmt::format("{}", o.overlap_correction)});
+    if (o.threads > 1) a.insert(a.end(), {"--threads", std::to_string(o.threads)});
     for (auto& w : split_words(o.shear_args)) a.push_back(w);
     return a;
 }
@@ -338,7 +340,7 @@ int run_all(const Options& o, const std::vector<Case>& cases) {
         else
             todo.push_back(&c);
     }
-    const int jobs = o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(sysconf(_SC_NPROCESSORS_ONLN)));
+    const int jobs = o.jobs > 0 ? o.jobs : std::max(1, static_cast<int>(sysconf(_SC_NPROCESSORS_ONLN)) / o.threads);
     fmt::print("gouge-reproduce {}: {} runs ({} already done, skipped), {} at a time; each in {}/cases/NAME\n",
                gouge::version_string, cases.size(), done_before, jobs, o.out);
     std::fflush(stdout);
@@ -412,7 +414,8 @@ int main(int argc, char** argv) {
         .option("particles", o.particles, "particles per run", 2, 10000000)
         .option("strain", o.strain, "shear strain of each run (averages over its last half)", 1e-6, 1e3)
         .option("mu-s", o.mu_s, "sliding friction coefficient", 0.0, 1e6)
-        .option("jobs", o.jobs, "runs at a time (0: one per core)", 0, 4096)
+        .option("jobs", o.jobs, "runs at a time (0: cores / threads)", 0, 4096)
+        .option("threads", o.threads, "NLGS threads of each run (gouge-shear --threads)", 1, 64)
         .option("out", o.out, "output directory")
         .option("gouge-shear", o.shear_exe, "the gouge-shear program (default: beside this one)")
         .option("overlap-correction", o.overlap_correction,
@@ -455,7 +458,7 @@ int main(int argc, char** argv) {
         }
         fs::create_directories(fs::path(o.out) / "cases");
         if (o.collect_only) return collect(o, cases) > 0 ? 0 : 3;
-        nlohmann::json settings{{"mu_r", o.mu_r}, {"overlap_correction", o.overlap_correction}, {"sides", o.sides}, {"seeds", o.seeds}, {"particles", o.particles},
+        nlohmann::json settings{{"mu_r", o.mu_r}, {"overlap_correction", o.overlap_correction}, {"sides", o.sides}, {"seeds", o.seeds}, {"particles", o.particles}, {"threads", o.threads},
                                 {"strain", o.strain}, {"mu_s", o.mu_s}, {"shear_args", o.shear_args},
                                 {"version", gouge::version_string}};
         gouge::write_file_atomically(fs::path(o.out) / "reproduce.json", settings.dump(2) + "\n");

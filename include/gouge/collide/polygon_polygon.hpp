@@ -36,12 +36,14 @@ struct PolygonFrame {
     std::array<Vec2, N> v;  ///< vertices
     std::array<Vec2, N> n;  ///< outward normal of side k (from v[k] to v[k+1])
     Vec2 centre;
-    double theta = 0.0, apothem = 0.0;
-    PolygonFrame(const RegularPolygon<N>& s, const Pose& p) : centre(p.x), theta(p.theta), apothem(s.apothem()) {
+    double theta = 0.0, apothem = 0.0, radius = 0.0;
+    PolygonFrame(const RegularPolygon<N>& s, const Pose& p)
+        : centre(p.x), theta(p.theta), apothem(s.apothem()), radius(s.radius) {
         const double step = 2.0 * std::numbers::pi / N;
-        const double c = std::cos(step), sn = std::sin(step);
+        const double c = std::cos(step), sn = std::sin(step);  // constants: folded at compile time
+        const double ch = std::cos(0.5 * step), sh = std::sin(0.5 * step);
         Vec2 r(std::cos(p.theta), std::sin(p.theta));
-        Vec2 m(std::cos(p.theta + 0.5 * step), std::sin(p.theta + 0.5 * step));
+        Vec2 m(ch * r.x() - sh * r.y(), sh * r.x() + ch * r.y());  // r turned by half a side
         for (int k = 0; k < N; ++k) {
             v[k] = p.x + s.radius * r;
             n[k] = m;
@@ -67,11 +69,21 @@ struct PolygonFrame {
 };
 
 /// The side of P with the largest separation from Q: (separation, side).
+///
+/// A side facing away from Q (n_k · (x_Q − x_P) ≤ 0) has separation at most
+/// −a_P − a_Q (apothems), while the side most facing Q has at least
+/// |d| cos(π/N_P) − a_P − R_Q: when |d| cos(π/N_P) > R_Q (1 − cos(π/N_Q)) the
+/// sides facing away cannot hold the maximum and are skipped (the result is
+/// the same; about half the work).
 template <int NP, int NQ>
 std::pair<double, int> max_separation(const PolygonFrame<NP>& P, const PolygonFrame<NQ>& Q) {
     double best = -INFINITY;
     int side = 0;
+    const Vec2 d = Q.centre - P.centre;
+    const bool facing_only =
+        d.norm() * std::cos(std::numbers::pi / NP) > Q.radius * (1.0 - std::cos(std::numbers::pi / NQ)) * (1.0 + 1e-12);
     for (int k = 0; k < NP; ++k) {
+        if (facing_only && P.n[k].dot(d) <= 0.0) continue;
         const int j = Q.support_at_angle(P.normal_angle(k) + std::numbers::pi);
         // the rounded support may be one off at exact ties: check its neighbours
         double s = INFINITY;
