@@ -4,13 +4,16 @@
 (docs/performance.md).
 
 Usage: scripts/sweep.py --exe GOUGE_SHEAR --out DIR [--jobs 2] [--particles 200]
-                        [--strain 0.4] [--materials disk0,disk01,...] [--plot-only]
+                        [--map-particles 120] [--strain 0.4] [--materials disk0,disk01,...]
+                        [--plot-only]
 
 Grid, for each material (disks with mu_r = 0, 0.1, 0.5; octagons, squares,
 triangles): strain per step (the time step at the fixed inertial number) in
 {1e-4, 2e-4 (the default), 8e-4, 3.2e-3}, NLGS tolerance in {1e-2, 1e-3, 1.666e-4, 2e-5},
 iteration cap in {100, 2000}, theta = 0.5; plus theta = 1 at the default
-tolerance and cap. Each run's outcome, worst first:
+tolerance and cap. The chart's materials (disks with mu_r = 0 and 0.1,
+octagons; --particles) get the whole grid; the others (--map-particles)
+skip the smallest step, the costliest runs. Each run's outcome, worst first:
   diverged     the run stopped on a failure check (NaN, overlap > 0.5 d,
                a particle out of the cell): status "failed";
   energy       the kinetic energy grows: mean over the last quarter of the
@@ -20,7 +23,9 @@ tolerance and cap. Each run's outcome, worst first:
   converged    otherwise.
 Runs already done (DIR/runs/NAME/summary.json) are skipped: the same command
 continues an interrupted sweep. Writes DIR/runs.csv, DIR/stability.png,
-DIR/stability.md, DIR/speed_accuracy.png and DIR/pareto.md.
+DIR/stability.md, DIR/speed_accuracy.png and DIR/pareto.md. In the chart the
+defaults are a red star; the dotted line of the q/p panels is half the
+reference run's standard deviation of q/p, about the noise of a run's mean.
 """
 import argparse
 import concurrent.futures
@@ -28,6 +33,7 @@ import csv
 import json
 import math
 import os
+import shutil
 import subprocess
 import sys
 
@@ -58,9 +64,13 @@ STYLE = {
 }
 
 
+CHART = ("disk0", "disk01", "octagon")  # the materials of the speed-accuracy chart: the full grid
+
+
 def grid(materials):
     for m in materials:
-        for sps in STEPS:
+        # the map's other materials skip the smallest step (the costliest runs; it is the chart's reference)
+        for sps in (STEPS if m in CHART else STEPS[1:]):
             for tol in TOLS:
                 for cap in CAPS:
                     yield dict(material=m, sps=sps, tol=tol, cap=cap, theta=0.5)
@@ -74,9 +84,16 @@ def name(c):
 def run(exe, out, c, particles, strain):
     d = os.path.join(out, "runs", name(c))
     summary = os.path.join(d, "summary.json")
+    resume = []
     if os.path.exists(summary):
-        return name(c), "skipped"
-    cmd = [exe, "--particles", str(particles), "--strain", str(strain), "--strain-per-step", f"{c['sps']:g}",
+        with open(summary) as f:
+            status = json.load(f).get("status")
+        if status != "interrupted":
+            return name(c), "skipped"
+        resume = ["--resume"]  # stopped by a signal: continue from its checkpoint
+    elif os.path.isdir(d):
+        shutil.rmtree(d)  # killed without a trace: start again
+    cmd = [exe] + resume + ["--particles", str(particles), "--strain", str(strain), "--strain-per-step", f"{c['sps']:g}",
            "--tol", f"{c['tol']:g}", "--max-iter", str(c["cap"]), "--theta", f"{c['theta']:g}",
            "--max-overlap", "0.5", "--max-unconverged-steps", "0", "--checkpoint-every", "0", "--quiet",
            "--out", d] + MATERIALS[c["material"]][1]
@@ -108,13 +125,17 @@ def collect(out, materials):
         with open(path) as f:
             s = json.load(f)
         strain = max(s.get("strain", 0.0), 1e-12)
+
+        def num(x):  # JSON null (a NaN written by gouge-shear) -> nan
+            return float("nan") if x is None else x
+
         updates = s["iterations_per_step"] * s["contacts_per_step"] * s["steps"]
         rows.append(dict(
             c, outcome=outcome(s), status=s.get("status"), message=s.get("message", ""),
-            q_over_p=s["q_over_p"]["mean"], q_over_p_std=s["q_over_p"]["std"],
-            solid_fraction=s["solid_fraction"]["mean"], max_overlap=s["max_overlap"],
-            natural_map_error=s["natural_map_error"]["mean"] if isinstance(s["natural_map_error"], dict)
-            else s["natural_map_error"],
+            q_over_p=num(s["q_over_p"]["mean"]), q_over_p_std=num(s["q_over_p"]["std"]),
+            solid_fraction=num(s["solid_fraction"]["mean"]), max_overlap=num(s["max_overlap"]),
+            natural_map_error=num(s["natural_map_error"]["mean"] if isinstance(s["natural_map_error"], dict)
+                                  else s["natural_map_error"]),
             converged_fraction=s["converged_fraction"], iterations_per_step=s["iterations_per_step"],
             kinetic_energy_growth=s.get("kinetic_energy_growth"), strain=strain,
             updates_per_strain=updates / strain, seconds_per_strain=s["step_seconds"] / strain))
@@ -207,9 +228,17 @@ def speed_accuracy(out, rows, materials):
             ax.plot([pts[j][0] for j in front], [pts[j][1] for j in front], "k--", lw=1)
             for j in front:
                 r = sel[j]
-                default = r["sps"] == 2e-4 and r["tol"] == DEFAULT_TOL and r["cap"] == DEFAULT_CAP
                 ax.annotate(f"{r['sps']:g}/{r['tol']:g}/{r['cap']}" + ("/th1" if r["theta"] == 1.0 else ""),
-                            (r["updates_per_strain"], r[key]), fontsize=6, color="red" if default else "k")
+                            (r["updates_per_strain"], r[key]), fontsize=6)
+            for j in ok:  # the defaults: a red star
+                r = sel[j]
+                if r["sps"] == 2e-4 and r["tol"] == DEFAULT_TOL and r["cap"] == DEFAULT_CAP and r["theta"] == 0.5:
+                    ax.scatter(r["updates_per_strain"], r[key], s=160, marker="*", color="red", zorder=5)
+            if key == "q_over_p_deviation":  # the mean's own noise: about half the reference run's std
+                ref = [r for r in sel if r["sps"] == STEPS[0] and r["tol"] == TOLS[-1] and r["cap"] == CAPS[-1]
+                       and r["theta"] == 0.5]
+                if ref and math.isfinite(ref[0]["q_over_p_std"]):
+                    ax.axhline(0.5 * ref[0]["q_over_p_std"], color="grey", lw=0.8, ls=":")
             ax.set_xscale("log")
             ax.set_yscale("log")
             ax.set_xlabel("contact updates per unit strain")
@@ -230,7 +259,8 @@ def main():
     ap.add_argument("--exe", help="gouge-shear executable")
     ap.add_argument("--out", required=True)
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
-    ap.add_argument("--particles", type=int, default=200)
+    ap.add_argument("--particles", type=int, default=200, help="particles of the chart's materials")
+    ap.add_argument("--map-particles", type=int, default=120, help="particles of the map's other materials")
     ap.add_argument("--strain", type=float, default=0.4)
     ap.add_argument("--materials", default=",".join(MATERIALS))
     ap.add_argument("--plot-only", action="store_true")
@@ -247,7 +277,8 @@ def main():
             sys.exit(f"sweep: error: --exe: '{a.exe}' is not an executable gouge-shear")
         cases = list(grid(materials))
         with concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
-            futures = [pool.submit(run, a.exe, a.out, c, a.particles, a.strain) for c in cases]
+            futures = [pool.submit(run, a.exe, a.out, c, a.particles if c["material"] in CHART else a.map_particles,
+                                   a.strain) for c in cases]
             for k, fut in enumerate(concurrent.futures.as_completed(futures), 1):
                 n, what = fut.result()
                 print(f"[{k}/{len(cases)}] {n}: {what}", flush=True)

@@ -71,7 +71,13 @@ struct Coulomb {
                 return {r, mu * r};
             }
         }
-        return solve_by_fixed_cases<2, cases[1], cases[2], cases[3]>(p, which);  // round-off at a case boundary
+        return solve_at_case_boundary(p, which);
+    }
+
+    /// Round-off at a case boundary: the general case machinery, kept out of
+    /// line so that the closed forms above stay lean (the NLGS's hot path).
+    [[gnu::cold, gnu::noinline]] static LocalVector<2> solve_at_case_boundary(const LocalProblem<2>& p, LocalCase* which) {
+        return solve_by_fixed_cases<2, cases[1], cases[2], cases[3]>(p, which);
     }
 
     /// |R − Π_K(R − ρ Ũ)|² with Ũ = (ũ_n + μ|u_t|, u_t) (De Saxcé's modified velocity).

@@ -95,7 +95,7 @@ inline LocalProblem<D> local_problem(const ContactRow<D>& r, const BodyMotion& a
 /// The exact local solve of one contact at the current velocities, its
 /// impulse change pushed into the two bodies, and its share of the norms.
 template <ContactLaw L>
-inline void update_contact(ContactRow<L::dofs>& r, std::span<BodyMotion> motion, NormSums& sums) {
+[[gnu::always_inline]] inline void update_contact(ContactRow<L::dofs>& r, std::span<BodyMotion> motion, NormSums& sums) {
     constexpr int D = L::dofs;
     BodyMotion& a = motion[r.i];
     BodyMotion& b = motion[r.j];
