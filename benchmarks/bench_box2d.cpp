@@ -19,6 +19,7 @@
 
 #include <fmt/format.h>
 
+#include "bench_cli.hpp"
 #include "gouge/gouge.hpp"
 
 namespace {
@@ -136,25 +137,20 @@ Result run_box2d(const Scene& sc, bool octagon, int iterations, int warm, int st
 int main(int argc, char** argv) {
     long long particles = 2000;
     int iterations = 50, steps = 200, warm = 300, threads = 1;
-    std::string shape = "disk", commit = "unknown", machine = "unknown";
-    bool header = false;
+    std::string shape = "disk";
+    gouge::bench::Provenance where;
     gouge::CommandLine cli("gouge-bench-box2d", "gouge and Box2D on the same settling box, side by side.");
     cli.option("particles", particles, "particles", 10, 1000000)
         .option("shape", shape, "disk or octagon", {"disk", "octagon"})
         .option("iterations", iterations, "solver iterations per step (both engines)", 1, 100000)
         .option("steps", steps, "timed steps", 1, 1000000)
         .option("warmup", warm, "untimed settling steps before", 0, 1000000)
-        .option("threads", threads, "gouge's NLGS threads (Box2D 2.4 steps on one)", 1, 64)
-        .option("commit", commit, "commit measured")
-        .option("machine", machine, "machine measured on")
-        .flag("header", header, "print the CSV header first");
-    try {
-        if (!cli.parse(argc, argv, std::cout)) return 0;
-    } catch (const std::exception& e) {
-        fmt::print(stderr, "gouge-bench-box2d: error: {}\n", e.what());
-        return 2;
-    }
-    if (header)
+        .option("threads", threads, "gouge's NLGS threads (Box2D 2.4 steps on one)", 1, 64);
+    gouge::bench::add_provenance(cli, where);
+    if (const auto status = gouge::bench::parse_or_exit(cli, argc, argv, "gouge-bench-box2d")) return *status;
+    const std::string& commit = where.commit;
+    const std::string& machine = where.machine;
+    if (where.header)
         fmt::print("commit,machine,engine,shape,particles,iterations,steps,seconds,steps_per_second,"
                    "contact_points_per_step,contact_updates_per_second\n");
     const Scene sc = make_scene(static_cast<std::size_t>(particles), 7);

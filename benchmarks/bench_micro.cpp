@@ -24,16 +24,17 @@
 
 #include <fmt/format.h>
 
+#include "bench_cli.hpp"
 #include "gouge/gouge.hpp"
 
 namespace {
 
 using clock_type = std::chrono::steady_clock;
-std::string commit = "unknown", machine = "unknown";
+gouge::bench::Provenance where;
 
 void row(const std::string& bench, const std::string& which, std::size_t n, int threads, const std::string& metric,
          double value) {
-    fmt::print("{},{},{},{},{},{},{},{:.6g}\n", commit, machine, bench, which, n, threads, metric, value);
+    fmt::print("{},{},{},{},{},{},{},{:.6g}\n", where.commit, where.machine, bench, which, n, threads, metric, value);
     std::fflush(stdout);
 }
 
@@ -263,20 +264,12 @@ void steps_against_n(const DiskCell& base, std::size_t max_n) {
 int main(int argc, char** argv) {
     std::string only = "all";
     long long max_n = 100000;
-    bool header = false;
     gouge::CommandLine cli("gouge-bench-micro", "Micro-benchmarks of the parts of a step, and a step against N.");
     cli.option("only", only, "one benchmark", {"all", "broad", "narrow", "local", "sweep", "step"})
-        .option("max-particles", max_n, "largest N of the broad-phase and step benchmarks", 1000, 100000)
-        .option("commit", commit, "commit measured (for the CSV)")
-        .option("machine", machine, "machine measured (for the CSV)")
-        .flag("header", header, "print the CSV header first");
-    try {
-        if (!cli.parse(argc, argv, std::cout)) return 0;
-    } catch (const gouge::UsageError& e) {
-        fmt::print(stderr, "gouge-bench-micro: error: {}\n", e.what());
-        return 2;
-    }
-    if (header) fmt::print("commit,machine,benchmark,case,particles,threads,metric,value\n");
+        .option("max-particles", max_n, "largest N of the broad-phase and step benchmarks", 1000, 100000);
+    gouge::bench::add_provenance(cli, where);
+    if (const auto status = gouge::bench::parse_or_exit(cli, argc, argv, "gouge-bench-micro")) return *status;
+    if (where.header) fmt::print("commit,machine,benchmark,case,particles,threads,metric,value\n");
     const auto all = [&](const char* name) { return only == "all" || only == name; };
     const auto maxn = static_cast<std::size_t>(max_n);
     if (all("narrow")) narrow_phase();

@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "bench_cli.hpp"
 #include "gouge/gouge.hpp"
 
 namespace {
@@ -57,9 +58,9 @@ void run(const std::string& shape, std::size_t n, double mu_r, Law law, int step
 int main(int argc, char** argv) {
     long long n = 1000, steps = 100;
     double mu_r = 0.0, warmup = 0.05;
-    std::string commit = "unknown", machine = "unknown", shape = "disk";
+    std::string shape = "disk";
     int sides = 8;
-    bool header = false;
+    gouge::bench::Provenance where;
     gouge::CommandLine cli("gouge-bench-shear-step", "Times shear-cell steps of a disk packing.");
     cli.option("particles", n, "number of disks", 2, 100000000)
         .option("mu-r", mu_r, "rolling friction (0: Coulomb law)", 0.0, 10.0)
@@ -68,17 +69,12 @@ int main(int argc, char** argv) {
         .option("steps", steps, "timed steps", 1, 100000000)
         .option("warmup-strain", warmup, "strain sheared before timing", 0.0, 10.0)
         .option("threads", threads, "NLGS threads", 1, 256)
-        .option("compaction-steps", compaction_steps, "cap on the compaction steps of the preparation", 1, 1000000)
-        .option("commit", commit, "commit measured (for the CSV)")
-        .option("machine", machine, "machine measured (for the CSV)")
-        .flag("header", header, "print the CSV header first");
-    try {
-        if (!cli.parse(argc, argv, std::cout)) return 0;
-    } catch (const gouge::UsageError& e) {
-        fmt::print(stderr, "gouge-bench-shear-step: error: {}\n", e.what());
-        return 2;
-    }
-    if (header)
+        .option("compaction-steps", compaction_steps, "cap on the compaction steps of the preparation", 1, 1000000);
+    gouge::bench::add_provenance(cli, where);
+    if (const auto status = gouge::bench::parse_or_exit(cli, argc, argv, "gouge-bench-shear-step")) return *status;
+    const std::string& commit = where.commit;
+    const std::string& machine = where.machine;
+    if (where.header)
         fmt::print("commit,machine,shape,particles,mu_r,steps,seconds,steps_per_second,contacts,side_side_pairs,"
                    "iterations_per_step,contact_updates_per_second,detect_fraction,build_fraction,solve_fraction,"
                    "converged_fraction,threads\n");

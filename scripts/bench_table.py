@@ -14,4 +14,8 @@ for r in rows:
           f"| {float(r['side_side_pairs']):.0f} | {float(r['iterations_per_step']):.0f} "
           f"| {float(r['contact_updates_per_second']):.3g} | {100 * float(r['detect_fraction']):.1f} % "
           f"| {100 * float(r['converged_fraction']):.0f} % | {r['commit']} |")
-print(f"\nmachine: {rows[0]['machine']}")
+machines = {}
+for r in rows:
+    machines.setdefault(r["machine"], set()).add(r["commit"])
+for m, commits in machines.items():
+    print(f"\nmachine of commits {', '.join(sorted(commits))}: {m}")
