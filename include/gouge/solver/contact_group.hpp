@@ -113,12 +113,6 @@ struct ContactGroup {
         }
         return found;
     }
-    /// The same from another group.
-    std::size_t warm_start_from(const ContactGroup& previous) {
-        Impulses p;
-        previous.impulses_by_key(p);
-        return warm_start_from(p);
-    }
 };
 
 }  // namespace gouge

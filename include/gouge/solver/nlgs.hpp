@@ -17,6 +17,7 @@
 #include <type_traits>
 #include <cstddef>
 #include <span>
+#include <vector>
 
 #include "gouge/solver/contact_group.hpp"
 
@@ -120,12 +121,19 @@ template <ContactLaw L>
     sums.max_dU2 = std::max(sums.max_dU2, dU2);
 }
 
+/// One Gauss–Seidel sweep over contact rows of law L, forward or backward.
+template <ContactLaw L>
+inline void sweep_rows(std::vector<ContactRow<L::dofs>>& rows, std::span<BodyMotion> motion, bool forward,
+                       NormSums& sums) {
+    const std::size_t n = rows.size();
+    for (std::size_t k = 0; k < n; ++k) update_contact<L>(rows[forward ? k : n - 1 - k], motion, sums);
+    sums.count += n;
+}
+
 /// One Gauss–Seidel sweep over a group, forward or backward.
 template <ContactLaw L>
 inline void sweep(ContactGroup<L>& g, std::span<BodyMotion> motion, bool forward, NormSums& sums) {
-    const std::size_t n = g.rows.size();
-    for (std::size_t k = 0; k < n; ++k) update_contact<L>(g.rows[forward ? k : n - 1 - k], motion, sums);
-    sums.count += n;
+    sweep_rows<L>(g.rows, motion, forward, sums);
 }
 
 /// quad and maxm of one iteration's sums into `res`; whether they meet the tolerance.

@@ -122,15 +122,6 @@ struct StripSchedule {
 
 namespace detail {
 
-/// Gauss–Seidel over contiguous rows, forward or backward.
-template <ContactLaw L>
-inline void sweep_rows(std::vector<ContactRow<L::dofs>>& rows, std::span<BodyMotion> motion, bool forward,
-                       NormSums& sums) {
-    const std::size_t n = rows.size();
-    for (std::size_t k = 0; k < n; ++k) update_contact<L>(rows[forward ? k : n - 1 - k], motion, sums);
-    sums.count += n;
-}
-
 /// f(g, index) for each group, last first.
 template <std::size_t I = 0, class F, class G, class... Gs>
 inline void reverse_each(F& f, G& g, Gs&... rest) {
@@ -187,6 +178,9 @@ StripSchedule strip_schedule(int threads, std::span<const Pose> pose, std::span<
     auto place = [&](const auto& g) {
         // phase 0 in sweep order: strip 2t, boundary 2t|2t+1, strip 2t+1
         std::vector<std::vector<std::uint32_t>> own(static_cast<std::size_t>(3 * threads));
+        auto own_strip = [&](int strip) -> std::vector<std::uint32_t>& {
+            return own[static_cast<std::size_t>(3 * (strip / 2) + (strip % 2 == 0 ? 0 : 2))];
+        };
         for (std::uint32_t c = 0; c < g.size(); ++c) {
             const auto& r = g.rows[c];
             if (!s.usable) {
@@ -196,8 +190,7 @@ StripSchedule strip_schedule(int threads, std::span<const Pose> pose, std::span<
             if (r.i >= N || r.j >= N) {  // a wall contact (or wall-wall: serial)
                 const std::uint32_t particle = r.i < N ? r.i : r.j;
                 if ((r.i < N) != (r.j < N) && (s.fixed[r.i] || s.fixed[r.j])) {  // with the particle's strip
-                    const int a = s.body_strip[particle];
-                    own[static_cast<std::size_t>(3 * (a / 2) + (a % 2 == 0 ? 0 : 2))].push_back(c);
+                    own_strip(s.body_strip[particle]).push_back(c);
                     continue;
                 }
                 const int t = (r.i >= N && r.j >= N) ? -2 : wall_thread[particle];
@@ -209,7 +202,7 @@ StripSchedule strip_schedule(int threads, std::span<const Pose> pose, std::span<
             }
             const int a = s.body_strip[r.i], b = s.body_strip[r.j];
             if (a == b) {
-                own[static_cast<std::size_t>(3 * (a / 2) + (a % 2 == 0 ? 0 : 2))].push_back(c);
+                own_strip(a).push_back(c);
                 continue;
             }
             const int lo = (b == (a + 1) % strips) ? a : ((a == (b + 1) % strips) ? b : -1);
@@ -290,15 +283,15 @@ NlgsResult parallel_nlgs(ThreadTeam& team, const StripSchedule& sched, std::span
         }
         return rows;
     };
-    using Rows = std::tuple<std::vector<std::vector<ContactRow<L::dofs>>>...>;
-    Rows phase_rows, serial_rows;
+    std::tuple<std::vector<std::vector<ContactRow<L::dofs>>>...> phase_rows;  // [group][phase · T + thread]
+    std::tuple<std::vector<ContactRow<L::dofs>>...> serial_rows;              // [group]
     auto build = [&](auto& g, auto index) {
         constexpr std::size_t I = decltype(index)::value;
         auto& pr = std::get<I>(phase_rows);
         pr.resize(static_cast<std::size_t>(3 * T));
         for (int p = 0; p < 3; ++p)
             for (int t = 0; t < T; ++t) pr[static_cast<std::size_t>(p * T + t)] = copy_rows(g, sched.lists[p][t][I], t);
-        std::get<I>(serial_rows).assign(1, copy_rows(g, sched.serial[I], 0));
+        std::get<I>(serial_rows) = copy_rows(g, sched.serial[I], 0);
     };
     detail::forward_each(build, groups...);
 
@@ -312,7 +305,7 @@ NlgsResult parallel_nlgs(ThreadTeam& team, const StripSchedule& sched, std::span
             auto one = [&](auto& /*group*/, auto index) {
                 constexpr std::size_t I = decltype(index)::value;
                 using Law = std::tuple_element_t<I, std::tuple<L...>>;
-                auto& rows = p < 0 ? std::get<I>(serial_rows)[0] : std::get<I>(phase_rows)[static_cast<std::size_t>(p * T + t)];
+                auto& rows = p < 0 ? std::get<I>(serial_rows) : std::get<I>(phase_rows)[static_cast<std::size_t>(p * T + t)];
                 detail::sweep_rows<Law>(rows, lm, forward, out);
             };
             if (forward)
@@ -362,15 +355,13 @@ NlgsResult parallel_nlgs(ThreadTeam& team, const StripSchedule& sched, std::span
     // scatter back: impulses to the groups' rows, velocities to the bodies
     auto scatter = [&](auto& g, auto index) {
         constexpr std::size_t I = decltype(index)::value;
+        auto put_back = [&](const std::vector<std::uint32_t>& list, const auto& rows) {
+            for (std::size_t k = 0; k < list.size(); ++k) g.rows[list[k]].R = rows[k].R;
+        };
         for (int p = 0; p < 3; ++p)
-            for (int t = 0; t < T; ++t) {
-                const auto& list = sched.lists[p][t][I];
-                const auto& rows = std::get<I>(phase_rows)[static_cast<std::size_t>(p * T + t)];
-                for (std::size_t k = 0; k < list.size(); ++k) g.rows[list[k]].R = rows[k].R;
-            }
-        const auto& list = sched.serial[I];
-        const auto& rows = std::get<I>(serial_rows)[0];
-        for (std::size_t k = 0; k < list.size(); ++k) g.rows[list[k]].R = rows[k].R;
+            for (int t = 0; t < T; ++t)
+                put_back(sched.lists[p][t][I], std::get<I>(phase_rows)[static_cast<std::size_t>(p * T + t)]);
+        put_back(sched.serial[I], std::get<I>(serial_rows));
     };
     detail::forward_each(scatter, groups...);
     for (std::size_t b = 0; b < motion.size(); ++b) motion[b] = local[slot[b]];
