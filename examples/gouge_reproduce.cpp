@@ -74,9 +74,7 @@ struct Case {
 
 std::vector<double> parse_list(const std::string& option, const std::string& text) {
     std::vector<double> v;
-    std::stringstream ss(text);
-    std::string item;
-    while (std::getline(ss, item, ',')) {
+    for (const std::string& item : gouge::comma_items(text)) {
         if (item.empty()) continue;
         std::size_t used = 0;
         double x = 0.0;

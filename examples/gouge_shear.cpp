@@ -323,13 +323,10 @@ int run(const Options& o, Law law) {
     j["floating_fraction"] = stat("fl");
     j["inertial_number"] = stat("inum");
     j["kinetic_energy"] = stat("ke");
-    {  // growth of the kinetic energy: mean over the last quarter of the strain / mean over the second quarter
-        const auto late = gouge::statistics_from(series["strain"], series["ke"], 0.75 * s.strain);
-        const auto early = gouge::statistics_from(series["strain"], series["ke"], 0.25 * s.strain);
-        // early covers [1/4, 1]: the second quarter's mean follows from the two means
-        const double n_late = double(late.samples), n_early = double(early.samples);
-        const double second = n_early > n_late ? (early.mean * n_early - late.mean * n_late) / (n_early - n_late) : NAN;
-        j["kinetic_energy_growth"] = second > 0.0 ? late.mean / second : NAN;
+    {  // growth of the kinetic energy: mean over the last quarter of the strain / mean over the middle half
+        const double late = gouge::statistics_from(series["strain"], series["ke"], 0.75 * s.strain).mean;
+        const double middle = gouge::statistics_from(series["strain"], series["ke"], 0.25 * s.strain, 0.75 * s.strain).mean;
+        j["kinetic_energy_growth"] = middle > 0.0 ? late / middle : NAN;
     }
     j["sigma_yy"] = stat("syy");
     j["sigma_xy"] = stat("sxy");
@@ -544,16 +541,12 @@ int main(int argc, char** argv) {
         if (!fc2d_at.empty()) {
             if (o.mu_r > 0.0)
                 throw gouge::UsageError("--fc2d-at: fc2d problems have no rolling unknown; use it with --mu-r 0");
-            std::size_t at = 0;
-            while (at <= fc2d_at.size()) {
-                const std::size_t comma = std::min(fc2d_at.find(',', at), fc2d_at.size());
-                const std::string item = fc2d_at.substr(at, comma - at);
+            for (const std::string& item : gouge::comma_items(fc2d_at)) {
                 long k = 0;
                 const auto r = std::from_chars(item.data(), item.data() + item.size(), k);
                 if (item.empty() || r.ec != std::errc() || r.ptr != item.data() + item.size() || k < 1)
                     throw gouge::UsageError(fmt::format("--fc2d-at: '{}' is not a step number >= 1", item));
                 o.fc2d_at.push_back(k);
-                at = comma + 1;
             }
         }
         c.validate();

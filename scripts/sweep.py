@@ -17,7 +17,7 @@ skip the smallest step, the costliest runs. Each run's outcome, worst first:
   diverged     the run stopped on a failure check (NaN, overlap > 0.5 d,
                a particle out of the cell): status "failed";
   energy       the kinetic energy grows: mean over the last quarter of the
-               strain > 4 x the mean over the second quarter;
+               strain > 4 x the mean over the middle half (1/4 to 3/4);
   penetration  the largest overlap exceeds 1 % of d;
   cap          fewer than 90 % of the steps converged (the cap was hit);
   converged    otherwise.

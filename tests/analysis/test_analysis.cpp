@@ -83,6 +83,10 @@ TEST_CASE("Steady-state statistics over the last half", "[analysis]") {
     CHECK(m.samples == 3);
     CHECK(m.mean == Approx(2.0));
     CHECK(m.std == Approx(std::sqrt(2.0 / 3.0)));
+    // a window [from, to): the upper bound excluded
+    const auto w = statistics_from(strain, v, 0.5, 1.5);
+    CHECK(w.samples == 2);
+    CHECK(w.mean == Approx(5.5));
 }
 
 TEST_CASE("Uniform-by-volume-fraction sizes: equal area per diameter class", "[scene]") {

@@ -15,13 +15,13 @@ struct MeanStd {
     std::size_t samples = 0;
 };
 
-/// Statistics of values[k] over the samples with strain[k] ≥ from_strain.
+/// Statistics of values[k] over the samples with from_strain ≤ strain[k] < to_strain.
 inline MeanStd statistics_from(const std::vector<double>& strain, const std::vector<double>& values,
-                               double from_strain) {
+                               double from_strain, double to_strain = INFINITY) {
     MeanStd m;
     double s = 0.0, s2 = 0.0;
     for (std::size_t k = 0; k < values.size() && k < strain.size(); ++k) {
-        if (strain[k] < from_strain || !std::isfinite(values[k])) continue;
+        if (strain[k] < from_strain || strain[k] >= to_strain || !std::isfinite(values[k])) continue;
         s += values[k];
         s2 += values[k] * values[k];
         ++m.samples;

@@ -23,6 +23,20 @@ public:
     explicit UsageError(const std::string& what) : std::runtime_error(what) {}
 };
 
+
+/// The comma-separated items of a list option's value, empty items kept
+/// ("3,,4" gives "3", "", "4"; "3," gives "3", ""); an empty value has none.
+inline std::vector<std::string> comma_items(const std::string& text) {
+    std::vector<std::string> items;
+    if (text.empty()) return items;
+    for (std::size_t at = 0;;) {
+        const std::size_t comma = text.find(',', at);
+        items.push_back(text.substr(at, comma == std::string::npos ? std::string::npos : comma - at));
+        if (comma == std::string::npos) return items;
+        at = comma + 1;
+    }
+}
+
 /// Declares options bound to variables, then parses argv into them.
 class CommandLine {
 public:
