@@ -38,6 +38,8 @@ struct Options {
     bool resume = false;
     gouge::GuardSettings guard;
     gouge::ForcePdfFitSettings pdf;
+    double bulk_margin = 3.0;  // d: the bulk window leaves out this much along each wall
+    int profile_classes = 0;   // height classes of profiles.csv; 0: about one per d
     std::string out = "gouge-shear-out";
     bool quiet = false;
 };
@@ -65,8 +67,8 @@ struct RunState {
     std::array<double, 4> stage{0, 0, 0, 0};
     std::uint64_t updates = 0, converged = 0, side_side = 0;
     std::map<std::string, std::vector<double>> series;  // sampled quantities of the summary
-    std::vector<float> pdf;
-    std::vector<double> vtk_times;
+    std::vector<float> pdf, bulk_pdf;
+    std::vector<double> vtk_times, profiles;
     std::string csv;
 
     template <class A>
@@ -76,7 +78,7 @@ struct RunState {
         a.put(side_side);
         a.put(static_cast<std::uint64_t>(series.size()));
         for (const auto& [k, v] : series) a.put(k), a.put(v);
-        a.put(pdf), a.put(vtk_times), a.put(csv);
+        a.put(pdf), a.put(bulk_pdf), a.put(vtk_times), a.put(profiles), a.put(csv);
     }
     template <class A>
     void load(A& a) {
@@ -92,12 +94,12 @@ struct RunState {
             a.get(key), a.get(v);
             series[key] = std::move(v);
         }
-        a.get(pdf), a.get(vtk_times), a.get(csv);
+        a.get(pdf), a.get(bulk_pdf), a.get(vtk_times), a.get(profiles), a.get(csv);
     }
 };
 
 constexpr std::uint64_t checkpoint_magic = 0x31544b4345484347ull;  // "GCHECKT1"
-constexpr std::uint32_t checkpoint_version = 1;
+constexpr std::uint32_t checkpoint_version = 2;
 
 /// The options that decide the trajectory and its sampling: a resumed run must
 /// be given the same.
@@ -109,7 +111,8 @@ nlohmann::json trajectory_settings(const Options& o) {
             {"restore-penetration", c.restore_penetration}, {"overlap-correction", c.overlap_correction}, {"alert", c.alert}, {"tol", c.tolerance},
             {"max-iter", c.max_iterations}, {"wall-mass", c.wall_mass}, {"seed", c.seed}, {"mu-s", o.mu_s},
             {"mu-r", o.mu_r}, {"shape", o.shape}, {"sides", o.sides}, {"vtk-every", o.vtk_every},
-            {"threads", o.threads}, {"version", gouge::version_string}};
+            {"threads", o.threads}, {"bulk-margin", o.bulk_margin},
+            {"profile-classes", o.profile_classes}, {"version", gouge::version_string}};
 }
 
 template <class S, class Law>
@@ -163,6 +166,11 @@ int run(const Options& o, Law law) {
         if (!cell.compacted()) fmt::print("warning: the packing did not come to rest within the compaction cap\n");
         cell.start_shear();
     }
+    if (2.0 * o.bulk_margin >= 0.9 * cell.thickness()) {
+        fmt::print(stderr, "gouge-shear: error: --bulk-margin {} leaves no bulk window in a cell {:.2f} d high "
+                   "(it must be below {:.2f})\n", o.bulk_margin, cell.thickness(), 0.45 * cell.thickness());
+        return 2;
+    }
     const double dt = cell.dt();
     const long total_steps = static_cast<long>(std::ceil(s.strain / (cell.shear_rate() * dt)));
     const long sample_every = std::max(1L, total_steps / 4000);
@@ -173,13 +181,24 @@ int run(const Options& o, Law law) {
                           "converged", "quad", "maxm", "natural_map_error", "natural_map_error_walls", "contacts", "active_contacts",
                           "max_overlap", "inertial_number", "a_c", "a_n", "a_t", "theta_c", "theta_n",
                           "theta_t", "harmonic_q_over_p", "a_c_fit", "a_n_fit", "a_t_fit", "mean_normal_force",
-                          "kinetic_energy"});
-    gouge::ForcePdf pdf;
+                          "kinetic_energy", "a_c_exact", "a_n_exact", "a_t_exact", "harmonic_q_over_p_exact",
+                          "bulk_q_over_p", "bulk_p", "bulk_q", "bulk_solid_fraction", "bulk_sigma_xx",
+                          "bulk_sigma_xy", "bulk_sigma_yx", "bulk_sigma_yy", "bulk_principal_angle",
+                          "bulk_coordination", "bulk_coordination_backbone", "bulk_floating_fraction", "bulk_a_c",
+                          "bulk_a_n", "bulk_a_t", "bulk_theta_c", "bulk_harmonic_q_over_p", "bulk_a_c_exact",
+                          "bulk_a_n_exact", "bulk_a_t_exact", "bulk_harmonic_q_over_p_exact", "bulk_particles",
+                          "bulk_contacts"});
+    gouge::ForcePdf pdf, bulk_pdf;
+    const int profile_classes =
+        o.profile_classes > 0 ? o.profile_classes : std::max(8, static_cast<int>(std::lround(cell.thickness())));
+    gouge::HeightProfiles profiles(profile_classes);
     std::optional<gouge::VtkSeries> vtk;
     if (o.vtk_every > 0) vtk.emplace(dir / "vtk");
     if (o.resume) {
         csv.restore(st.csv);
         pdf.restore(st.pdf);
+        bulk_pdf.restore(st.bulk_pdf);
+        profiles.restore(st.profiles);
         if (vtk) vtk->restore(st.vtk_times);
     }
     auto& series = st.series;
@@ -189,6 +208,8 @@ int run(const Options& o, Law law) {
     auto write_checkpoint = [&] {
         st.csv = csv.text();
         st.pdf = pdf.values();
+        st.bulk_pdf = bulk_pdf.values();
+        st.profiles = profiles.state();
         if (vtk) st.vtk_times = vtk->times();
         const double before = st.wall_seconds;
         st.wall_seconds += std::chrono::duration<double>(clock::now() - t_start).count();
@@ -234,8 +255,10 @@ int run(const Options& o, Law law) {
         series["z"].push_back(c.z.z);
         series["zb"].push_back(c.z.z_backbone);
         series["fl"].push_back(c.z.floating_fraction);
+        series["sxx"].push_back(c.stress.xx);
         series["syy"].push_back(c.stress.yy);
         series["sxy"].push_back(c.stress.xy);
+        series["syx"].push_back(c.stress.yx);
         series["wsyy"].push_back(c.wall_syy);
         series["wsxy"].push_back(c.wall_sxy);
         series["asym"].push_back(c.inv.asymmetry);
@@ -250,14 +273,40 @@ int run(const Options& o, Law law) {
         series["harm"].push_back(a.harmonic_q_over_p());
         series["ac_fit"].push_back(af.a_c), series["an_fit"].push_back(af.a_n), series["at_fit"].push_back(af.a_t);
         series["harm_fit"].push_back(af.harmonic_q_over_p());
-        if (c.strain >= 0.5 * s.strain) pdf.add(forces);
+        series["ac_x"].push_back(a.exact.a_c), series["an_x"].push_back(a.exact.a_n);
+        series["at_x"].push_back(a.exact.a_t), series["harm_x"].push_back(a.exact.harmonic_q_over_p());
+        // the bulk: the band away from the walls
+        const double y0 = sys.wall[0].y, y1 = sys.wall[1].y;
+        const auto b = gouge::measure_bulk(sys, sc.stepper().pair_contacts(), sc.stepper().wall_contacts(), dt,
+                                           gouge::BulkWindow{y0 + o.bulk_margin, y1 - o.bulk_margin}, cell.width());
+        const auto& ba = b.anisotropy;
+        for (const auto& [key, v] : std::initializer_list<std::pair<const char*, double>>{
+                 {"b_qp", b.inv.q_over_p}, {"b_nu", b.solid_fraction}, {"b_z", b.z.z}, {"b_zb", b.z.z_backbone},
+                 {"b_fl", b.z.floating_fraction}, {"b_sxx", b.stress.xx}, {"b_sxy", b.stress.xy},
+                 {"b_syx", b.stress.yx}, {"b_syy", b.stress.yy}, {"b_angle", b.inv.angle}, {"b_asym", b.inv.asymmetry},
+                 {"b_ac", ba.a_c}, {"b_an", ba.a_n}, {"b_at", ba.a_t}, {"b_thc", ba.theta_c},
+                 {"b_harm", ba.harmonic_q_over_p()}, {"b_ac_x", ba.exact.a_c}, {"b_an_x", ba.exact.a_n},
+                 {"b_at_x", ba.exact.a_t}, {"b_harm_x", ba.exact.harmonic_q_over_p()}, {"b_ac_fit", b.fitted.a_c},
+                 {"b_an_fit", b.fitted.a_n}, {"b_at_fit", b.fitted.a_t}, {"b_harm_fit", b.fitted.harmonic_q_over_p()},
+                 {"b_n", double(b.particles)}})
+            series[key].push_back(v);
+        if (c.strain >= 0.5 * s.strain) {
+            pdf.add(forces);
+            bulk_pdf.add(b.forces);
+            profiles.add(sys, y0, y1 - y0, cell.width(), cell.shear_rate() * (y1 - y0), cell.shear_rate());
+        }
         csv.row({double(st.step), c.strain, c.time, c.inv.q_over_p, c.inv.p, c.inv.q, c.solid_fraction, c.stress.xx,
                  c.stress.xy, c.stress.yx, c.stress.yy, c.inv.angle, c.inv.asymmetry, c.wall_syy, c.wall_sxy,
                  c.thickness, c.z.z, c.z.z_backbone, c.z.floating_fraction, double(r.solve.iterations),
                  double(r.solve.converged), r.solve.quad, r.solve.maxm, r.natural_map_error,
                  r.natural_map_error_walls, double(r.pair_contacts + r.wall_contacts), double(r.active_contacts),
                  r.max_overlap, c.inertial_number, a.a_c, a.a_n, a.a_t, a.theta_c, a.theta_n, a.theta_t,
-                 a.harmonic_q_over_p(), af.a_c, af.a_n, af.a_t, a.mean_fn, kinetic});
+                 a.harmonic_q_over_p(), af.a_c, af.a_n, af.a_t, a.mean_fn, kinetic, a.exact.a_c, a.exact.a_n,
+                 a.exact.a_t, a.exact.harmonic_q_over_p(), b.inv.q_over_p, b.inv.p, b.inv.q, b.solid_fraction,
+                 b.stress.xx, b.stress.xy, b.stress.yx, b.stress.yy, b.inv.angle, b.z.z, b.z.z_backbone,
+                 b.z.floating_fraction, ba.a_c, ba.a_n, ba.a_t, ba.theta_c, ba.harmonic_q_over_p(), ba.exact.a_c,
+                 ba.exact.a_n, ba.exact.a_t, ba.exact.harmonic_q_over_p(), double(b.particles),
+                 double(b.forces.size())});
     };
     auto snapshots = [&](const gouge::CellSample& c, const auto& sc) {
         if (vtk && st.step % o.vtk_every == 0)
@@ -306,9 +355,22 @@ int run(const Options& o, Law law) {
     csv.flush();
     const double wall_seconds = st.wall_seconds + std::chrono::duration<double>(clock::now() - t_start).count();
     const double from = 0.5 * s.strain;
+    // mean, standard deviation and standard error (block averaging) over the last half;
+    // correlation_strain: the strain between effectively independent samples
+    const double sample_strain = cell.shear_rate() * dt * static_cast<double>(sample_every);
+    auto finite_or_null = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
     auto stat = [&](const char* key) {
         const auto m = gouge::statistics_from(series["strain"], series[key], from);
-        return nlohmann::json{{"mean", m.mean}, {"std", m.std}, {"samples", m.samples}};
+        return nlohmann::json{{"mean", finite_or_null(m.mean)}, {"std", finite_or_null(m.std)},
+                              {"sem", finite_or_null(m.sem)},
+                              {"correlation_strain", finite_or_null(m.inefficiency * sample_strain)},
+                              {"sem_converged", m.plateau}, {"samples", m.samples}};
+    };
+    // |<s_xy> - <s_yx>| / |<s_xy> + <s_yx>| of the time-averaged components
+    auto asymmetry_of_means = [&](const char* xy, const char* yx) {
+        const double a = gouge::statistics_from(series["strain"], series[xy], from).mean;
+        const double b = gouge::statistics_from(series["strain"], series[yx], from).mean;
+        return finite_or_null(std::abs(a - b) / std::abs(a + b));
     };
     const long step = st.step;
     const double steps_d = std::max(1.0, double(step));
@@ -333,6 +395,9 @@ int run(const Options& o, Law law) {
     j["wall_sigma_yy"] = stat("wsyy");
     j["wall_sigma_xy"] = stat("wsxy");
     j["asymmetry"] = stat("asym");
+    j["sigma_xx"] = stat("sxx");
+    j["sigma_yx"] = stat("syx");
+    j["asymmetry_of_mean_stress"] = asymmetry_of_means("sxy", "syx");
     j["principal_angle"] = stat("angle");
     j["natural_map_error"] = stat("err");
     j["anisotropy"] = {{"method", "tensors (fabric and force tensors, physics.md 6)"},
@@ -341,18 +406,51 @@ int run(const Options& o, Law law) {
                        {"a_t", stat("at")},
                        {"theta_c", stat("thc")},
                        {"harmonic_q_over_p", stat("harm")},
+                       {"exact",
+                        {{"a_c", stat("ac_x")}, {"a_n", stat("an_x")}, {"a_t", stat("at_x")},
+                         {"harmonic_q_over_p", stat("harm_x")}}},
                        {"from_histograms",
                         {{"a_c", stat("ac_fit")}, {"a_n", stat("an_fit")}, {"a_t", stat("at_fit")},
                          {"harmonic_q_over_p", stat("harm_fit")}}}};
+    auto pdf_json = [&](const gouge::ForcePdf& fp) {
+        const auto fit = fp.fit(o.pdf);
+        return nlohmann::json{{"alpha", finite_or_null(fit.alpha)},
+                              {"beta", finite_or_null(fit.beta)},
+                              {"alpha_range", {o.pdf.alpha_from, o.pdf.alpha_to}},
+                              {"beta_range", {o.pdf.beta_from, o.pdf.beta_to}},
+                              {"alpha_classes_used", fit.alpha_points},
+                              {"beta_classes_used", fit.beta_points},
+                              {"forces", fp.size()}};
+    };
     const auto pdf_fit = pdf.fit(o.pdf);
-    auto finite_or_null = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
-    j["pdf"] = {{"alpha", finite_or_null(pdf_fit.alpha)},
-                {"beta", finite_or_null(pdf_fit.beta)},
-                {"alpha_range", {o.pdf.alpha_from, o.pdf.alpha_to}},
-                {"beta_range", {o.pdf.beta_from, o.pdf.beta_to}},
-                {"alpha_classes_used", pdf_fit.alpha_points},
-                {"beta_classes_used", pdf_fit.beta_points},
-                {"forces", pdf.size()}};
+    j["pdf"] = pdf_json(pdf);
+    j["bulk"] = {{"margin", o.bulk_margin},
+                 {"window", "particles whose centre is more than the margin from both walls (stress: Love's sum over "
+                            "them; solid fraction: the particles' area inside the window; anisotropies and PDF: the "
+                            "pairs whose branch midpoint is inside); docs/method.md"},
+                 {"particles", stat("b_n")},
+                 {"q_over_p", stat("b_qp")},
+                 {"solid_fraction", stat("b_nu")},
+                 {"coordination", stat("b_z")},
+                 {"coordination_backbone", stat("b_zb")},
+                 {"floating_fraction", stat("b_fl")},
+                 {"sigma_xx", stat("b_sxx")},
+                 {"sigma_xy", stat("b_sxy")},
+                 {"sigma_yx", stat("b_syx")},
+                 {"sigma_yy", stat("b_syy")},
+                 {"principal_angle", stat("b_angle")},
+                 {"asymmetry", asymmetry_of_means("b_sxy", "b_syx")},
+                 {"asymmetry_per_step", stat("b_asym")},
+                 {"anisotropy",
+                  {{"a_c", stat("b_ac")}, {"a_n", stat("b_an")}, {"a_t", stat("b_at")}, {"theta_c", stat("b_thc")},
+                   {"harmonic_q_over_p", stat("b_harm")},
+                   {"exact",
+                    {{"a_c", stat("b_ac_x")}, {"a_n", stat("b_an_x")}, {"a_t", stat("b_at_x")},
+                     {"harmonic_q_over_p", stat("b_harm_x")}}},
+                   {"from_histograms",
+                    {{"a_c", stat("b_ac_fit")}, {"a_n", stat("b_an_fit")}, {"a_t", stat("b_at_fit")},
+                     {"harmonic_q_over_p", stat("b_harm_fit")}}}}},
+                 {"pdf", pdf_json(bulk_pdf)}};
     if (vtk) j["vtk_snapshots"] = vtk->frames();
     j["pressure"] = s.pressure;
     j["strain"] = cell.strain();
@@ -406,6 +504,15 @@ int run(const Options& o, Law law) {
         for (const auto& d : pdf.density(edges)) pcsv.row({d.from, d.to, d.density, double(d.count)});
         pcsv.flush();
     }
+    {  // profiles across the height over the last half
+        gouge::CsvWriter prof(dir / "profiles.csv", {"xi", "y", "solid_fraction", "vx_over_V", "omega_over_shear_rate",
+                                                     "local_shear_rate_over_imposed", "samples"});
+        const double H = profiles.mean_height();
+        for (const auto& r : profiles.rows())
+            prof.row({r.xi, r.xi * H, r.solid_fraction, r.vx_over_v, r.omega_over_rate, r.shear_rate,
+                      double(profiles.samples())});
+        prof.flush();
+    }
     if (step > step_at_start) {  // the last step's contacts are there
         const auto picture = gouge::network_picture(cell.system(), cell.stepper().pair_contacts(),
                                                     cell.stepper().wall_contacts(), dt);
@@ -413,24 +520,33 @@ int run(const Options& o, Law law) {
         gouge::write_network_png(picture, dir / "network.png", std::clamp(1600.0 / cell.width(), 4.0, 40.0));
     }
 
-    auto row = [](const char* name, const nlohmann::json& v) {
-        fmt::print("  {:<26} {:>10.4f} ± {:.4f}\n", name, v["mean"].get<double>(), v["std"].get<double>());
+    auto number = [](const nlohmann::json& v) { return v.is_number() ? v.get<double>() : NAN; };
+    auto row = [&](const char* name, const nlohmann::json& v, const nlohmann::json& b = {}) {
+        fmt::print("  {:<26} {:>9.4f} ± {:.4f} (sd {:.4f})", name, number(v["mean"]), number(v["sem"]), number(v["std"]));
+        if (b.is_object()) fmt::print("   bulk {:>8.4f} ± {:.4f}", number(b["mean"]), number(b["sem"]));
+        fmt::print("\n");
     };
-    fmt::print("\nsteady state over strain [{:.2f}, {:.2f}] ({} samples):\n", from, cell.strain(),
-               j["q_over_p"]["samples"].get<std::size_t>());
-    row("q/p", j["q_over_p"]);
-    row("solid fraction", j["solid_fraction"]);
-    row("coordination z", j["coordination"]);
-    row("z without floating", j["coordination_backbone"]);
-    row("sigma_yy / sigma_n", nlohmann::json{{"mean", j["sigma_yy"]["mean"].get<double>() / s.pressure},
-                                             {"std", j["sigma_yy"]["std"].get<double>() / s.pressure}});
-    row("sigma_xy (f_x l_y)", j["sigma_xy"]);
+    const auto& bulk = j["bulk"];
+    fmt::print("\nsteady state over strain [{:.2f}, {:.2f}] ({} samples; mean ± standard error; bulk: more than {} d "
+               "from the walls):\n", from, cell.strain(), j["q_over_p"]["samples"].get<std::size_t>(), o.bulk_margin);
+    row("q/p", j["q_over_p"], bulk["q_over_p"]);
+    row("solid fraction", j["solid_fraction"], bulk["solid_fraction"]);
+    row("coordination z", j["coordination"], bulk["coordination"]);
+    row("z without floating", j["coordination_backbone"], bulk["coordination_backbone"]);
+    row("sigma_yy / sigma_n", nlohmann::json{{"mean", number(j["sigma_yy"]["mean"]) / s.pressure},
+                                             {"sem", number(j["sigma_yy"]["sem"]) / s.pressure},
+                                             {"std", number(j["sigma_yy"]["std"]) / s.pressure}},
+        nlohmann::json{{"mean", number(bulk["sigma_yy"]["mean"]) / s.pressure},
+                       {"sem", number(bulk["sigma_yy"]["sem"]) / s.pressure}});
+    row("sigma_xy (f_x l_y)", j["sigma_xy"], bulk["sigma_xy"]);
     row("wall shear traction", j["wall_sigma_xy"]);
     row("inertial number", j["inertial_number"]);
-    row("a_c", j["anisotropy"]["a_c"]);
-    row("a_n", j["anisotropy"]["a_n"]);
-    row("a_t", j["anisotropy"]["a_t"]);
-    row("(a_c + a_n + a_t)/2", j["anisotropy"]["harmonic_q_over_p"]);
+    row("a_c", j["anisotropy"]["a_c"], bulk["anisotropy"]["a_c"]);
+    row("a_n", j["anisotropy"]["a_n"], bulk["anisotropy"]["a_n"]);
+    row("a_t", j["anisotropy"]["a_t"], bulk["anisotropy"]["a_t"]);
+    row("(a_c + a_n + a_t)/2", j["anisotropy"]["harmonic_q_over_p"], bulk["anisotropy"]["harmonic_q_over_p"]);
+    fmt::print("  {:<26} {:>9.5f}   bulk {:.5f}\n", "stress asymmetry (means)", number(j["asymmetry_of_mean_stress"]),
+               number(bulk["asymmetry"]));
     fmt::print("  {:<26} {:>10.3f}   (f/<f> in [{}, {}])\n  {:<26} {:>10.3f}   (f/<f> in [{}, {}])\n", "PDF alpha",
                pdf_fit.alpha, o.pdf.alpha_from, o.pdf.alpha_to, "PDF beta", pdf_fit.beta, o.pdf.beta_from,
                o.pdf.beta_to);
@@ -438,7 +554,7 @@ int run(const Options& o, Law law) {
                "iterations per step", sum_iter / steps_d, "converged fraction", converged / steps_d,
                "contact updates / s", j["contact_updates_per_second"].get<double>(), "max overlap / d", max_overlap,
                "wall time", duration(wall_seconds));
-    fmt::print("wrote {}/summary.json, timeseries.csv, pdf.csv, network.svg, network.png{}\n", dir.string(),
+    fmt::print("wrote {}/summary.json, timeseries.csv, pdf.csv, profiles.csv, network.svg, network.png{}\n", dir.string(),
                vtk ? fmt::format(", vtk/ ({} snapshots)", vtk->frames()) : std::string());
     if (status == "failed") {
         fmt::print(stderr, "gouge-shear: error: {} (results up to step {} are in {})\n", message, step, dir.string());
@@ -514,6 +630,9 @@ int main(int argc, char** argv) {
         .option("vtk-every", o.vtk_every, "write VTK snapshots every K steps (0: none)", 0, 1000000000)
         .option("fc2d-at", fc2d_at, "write the pair contacts' problem of these shear steps (K[,K...]) as "
                 "Siconos fc2d files fc2d_step_K.dat (Coulomb law only)")
+        .option("bulk-margin", o.bulk_margin,
+                "bulk window: leave out the layers within this distance of each wall (in d)", 0.0, 1e6)
+        .option("profile-classes", o.profile_classes, "height classes of profiles.csv (0: about one per d)", 0, 100000)
         .option("pdf-alpha-from", o.pdf.alpha_from, "force PDF: power-law fit range start (f/<f>)", 1e-6, 1.0)
         .option("pdf-alpha-to", o.pdf.alpha_to, "force PDF: power-law fit range end", 1e-6, 1.0)
         .option("pdf-beta-from", o.pdf.beta_from, "force PDF: exponential fit range start", 0.0, 100.0)

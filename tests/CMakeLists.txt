@@ -14,6 +14,7 @@ add_executable(gouge-tests
   analysis/test_analysis.cpp
   analysis/test_microstructure.cpp
   scene/test_shear_cell.cpp
+  scene/test_bulk.cpp
   static/test_concepts.cpp)
 target_link_libraries(gouge-tests PRIVATE gouge::gouge gouge_project_options Catch2::Catch2)
 target_compile_definitions(gouge-tests PRIVATE GOUGE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

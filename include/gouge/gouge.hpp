@@ -3,9 +3,12 @@
 // The umbrella header: everything a downstream program needs (the PNG writer,
 // gouge/io/png_network.hpp, needs cairo and is included on its own).
 #include "gouge/analysis/anisotropy.hpp"
+#include "gouge/analysis/block_average.hpp"
+#include "gouge/analysis/bulk_window.hpp"
 #include "gouge/analysis/contact_forces.hpp"
 #include "gouge/analysis/coordination.hpp"
 #include "gouge/analysis/force_pdf.hpp"
+#include "gouge/analysis/height_profiles.hpp"
 #include "gouge/analysis/steady_state.hpp"
 #include "gouge/analysis/stress.hpp"
 #include "gouge/broadphase/all_pairs.hpp"

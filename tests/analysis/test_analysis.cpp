@@ -5,6 +5,7 @@
 #include <random>
 
 #include "gouge/analysis/coordination.hpp"
+#include "gouge/analysis/block_average.hpp"
 #include "gouge/analysis/steady_state.hpp"
 #include "gouge/analysis/stress.hpp"
 #include "gouge/law/coulomb.hpp"
@@ -87,6 +88,34 @@ TEST_CASE("Steady-state statistics over the last half", "[analysis]") {
     const auto w = statistics_from(strain, v, 0.5, 1.5);
     CHECK(w.samples == 2);
     CHECK(w.mean == Approx(5.5));
+}
+
+TEST_CASE("Block averaging: the standard error of AR(1) series against its closed form", "[analysis]") {
+    // x_k = phi x_(k-1) + e_k: var(mean) -> (sigma_x^2 / n) (1 + phi) / (1 - phi)
+    for (const double phi : {0.0, 0.5, 0.9, 0.98}) {
+        const std::size_t n = std::size_t{1} << 17;
+        const double g_true = (1.0 + phi) / (1.0 - phi);
+        for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+            std::mt19937_64 rng(seed);
+            std::normal_distribution<double> e(0.0, 1.0);
+            std::vector<double> x(n);
+            double y = e(rng) / std::sqrt(1.0 - phi * phi);  // from the stationary distribution
+            for (auto& v : x) v = y = phi * y + e(rng);
+            const auto b = block_average(x);
+            const double sem_true = std::sqrt(g_true / ((1.0 - phi * phi) * static_cast<double>(n)));
+            INFO("phi " << phi << " seed " << seed << " sem " << b.sem << " true " << sem_true << " g " << b.inefficiency);
+            CHECK(b.plateau);
+            CHECK(b.sem == Approx(sem_true).epsilon(0.2));
+            CHECK(b.inefficiency == Approx(g_true).epsilon(0.4));
+        }
+    }
+    // a constant series has no error; a short correlated one says it found no plateau
+    CHECK(block_average(std::vector<double>(100, 3.0)).sem == 0.0);
+    std::vector<double> ramp(64);
+    for (std::size_t k = 0; k < ramp.size(); ++k) ramp[k] = static_cast<double>(k);
+    const auto r = block_average(ramp);
+    CHECK_FALSE(r.plateau);
+    CHECK(r.sem > 3.0 * r.naive_sem);
 }
 
 TEST_CASE("Uniform-by-volume-fraction sizes: equal area per diameter class", "[scene]") {

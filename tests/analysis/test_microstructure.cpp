@@ -60,18 +60,30 @@ TEST_CASE("Anisotropies of sampled contacts come back from the tensors and from 
         const Anisotropy t = anisotropy_from_tensors(forces);
         const Anisotropy h = anisotropy_from_histograms(forces, 36);
         INFO("case a_c " << c.ac << " a_n " << c.an << " a_t " << c.at);
-        for (const Anisotropy& a : {t, h}) {
+        // the histogram fits and the tensors' exact inversion estimate the model's coefficients
+        const FourierAnisotropy fit{h.a_c, h.a_n, h.a_t};
+        for (const FourierAnisotropy& a : {t.exact, fit}) {
             CHECK(a.a_c == Approx(c.ac).margin(sampling));
             CHECK(a.a_n == Approx(c.an).margin(sampling));
             CHECK(a.a_t == Approx(c.at).margin(sampling));
-            CHECK(angle_difference(a.theta_c, c.theta) < 0.05);
-            CHECK(angle_difference(a.theta_n, c.theta) < 0.05);
-            CHECK(angle_difference(a.theta_t, c.theta) < 0.1);
-            CHECK(a.harmonic_q_over_p() == Approx(0.5 * (c.ac + c.an + c.at)).margin(1.5 * sampling));
         }
-        CHECK(t.a_c == Approx(h.a_c).margin(sampling));
-        CHECK(t.a_n == Approx(h.a_n).margin(sampling));
-        CHECK(t.a_t == Approx(h.a_t).margin(sampling));
+        CHECK(t.exact.harmonic_q_over_p() ==
+              Approx(0.5 * (c.ac + c.an + c.at) / (1.0 + 0.5 * c.ac * c.an)).margin(sampling));
+        CHECK(angle_difference(t.theta_c, c.theta) < 0.05);
+        CHECK(angle_difference(t.theta_n, c.theta) < 0.05);
+        CHECK(angle_difference(t.theta_t, c.theta) < 0.1);
+        CHECK(angle_difference(h.theta_c, c.theta) < 0.05);
+        CHECK(angle_difference(h.theta_n, c.theta) < 0.05);
+        CHECK(angle_difference(h.theta_t, c.theta) < 0.1);
+        // the study's first-order values: a_c + a_n = A(χⁿ), a_c + a_n + a_t = A(χ)
+        const double An = (c.ac + c.an) / (1.0 + 0.5 * c.ac * c.an);
+        const double A = (c.ac + c.an + c.at) / (1.0 + 0.5 * c.ac * c.an);
+        CHECK(t.a_c == Approx(c.ac).margin(sampling));
+        CHECK(t.a_n == Approx(An - c.ac).margin(sampling));
+        CHECK(t.a_t == Approx(A - An).margin(sampling));
+        CHECK(t.harmonic_q_over_p() == Approx(0.5 * A).margin(sampling));
+        // the two differ by the model's second-order terms (0.019 to 0.037 here)
+        CHECK(t.exact.a_n - t.a_n == Approx(c.an - (An - c.ac)).margin(0.3 * sampling));
     }
     // isotropic contacts: all three vanish
     const auto iso = sample_contacts(400000, 0.0, 0.0, 0.0, 0.0, 8);
@@ -79,6 +91,25 @@ TEST_CASE("Anisotropies of sampled contacts come back from the tensors and from 
     CHECK(a.a_c < sampling);
     CHECK(std::abs(a.a_n) < sampling);
     CHECK(std::abs(a.a_t) < sampling);
+}
+
+TEST_CASE("First-order anisotropies of a hand-computed set of four contacts", "[analysis]") {
+    // normals along x (f_n 3, f_t 0.5, twice) and along y (f_n 1, f_t 0, twice), <f_n> = 2:
+    // F = diag(1/2, 1/2), chi_n = diag(1.5, 0.5)/2, chi = chi_n + [[0, 0.125], [0.125, 0]]/2
+    // (sym(n (x) t) = [[0, 1/2], [1/2, 0]] for n = x), so A(F) = 0, A(chi_n) = 1 and
+    // A(chi) = 4 hypot(0.25, 0.0625) / 1 = hypot(1, 0.25)
+    std::vector<PairForce> f(4);
+    f[0].normal = f[1].normal = Vec2{1.0, 0.0};
+    f[2].normal = f[3].normal = Vec2{0.0, 1.0};
+    f[0].fn = f[1].fn = 3.0;
+    f[2].fn = f[3].fn = 1.0;
+    f[0].ft = f[1].ft = 0.5;
+    const Anisotropy a = anisotropy_from_tensors(f);
+    CHECK(a.a_c == Approx(0.0).margin(1e-15));
+    CHECK(a.a_n == Approx(1.0));
+    CHECK(a.a_t == Approx(std::hypot(1.0, 0.25) - 1.0));
+    CHECK(a.harmonic_q_over_p() == Approx(0.5 * std::hypot(1.0, 0.25)));
+    CHECK(a.exact.a_n == Approx(1.0));  // a_c = 0: the exact and first-order a_n coincide
 }
 
 TEST_CASE("Side-side pairs count once in the pair forces, with their resultant", "[analysis]") {
@@ -93,6 +124,7 @@ TEST_CASE("Side-side pairs count once in the pair forces, with their resultant",
         return r;
     };
     g.rows = {row(0, 1, 1.0, 0.2), row(0, 1, 3.0, -0.1), row(1, 2, 0.0, 0.0), row(2, 3, 2.0, 0.5)};
+    g.branch.assign(g.rows.size(), Vec2{0.0, 1.0});
     const auto f = pair_forces(g, 0.5);
     REQUIRE(f.size() == 2);
     CHECK(f[0].fn == Approx(8.0));

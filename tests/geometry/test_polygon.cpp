@@ -2,6 +2,7 @@
 // overlap verdicts, gaps of separated pairs, contact points on both
 // boundaries, areas; and the limit of many sides.
 #include <boost/geometry.hpp>
+#include <boost/geometry/geometries/box.hpp>
 #include <boost/geometry/geometries/linestring.hpp>
 #include <boost/geometry/geometries/point_xy.hpp>
 #include <boost/geometry/geometries/polygon.hpp>
@@ -184,4 +185,56 @@ TEST_CASE("Polygon against a wall: one vertex or a resting side's two", "[collid
     collide(sq, Pose{{0.0, 0.72}, 0.0}, HorizontalWall{0.0, 1.0, 0.0}, 0.02, tilted);  // on a corner
     REQUIRE(tilted.count == 1);
     CHECK(tilted.frame[0].gap == Approx(0.72 - std::sqrt(0.5)));
+}
+
+namespace {
+template <int N>
+void check_area_between_against_boost(std::mt19937_64& rng) {
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (int trial = 0; trial < 300; ++trial) {
+        const RegularPolygon<N> s{0.5 + 0.4 * std::abs(u(rng))};
+        const Pose p{Vec2{u(rng), u(rng)}, 3.0 * u(rng)};
+        double lo = 1.2 * u(rng), hi = 1.2 * u(rng);
+        if (lo > hi) std::swap(lo, hi);
+        bg::model::box<BPoint> band(BPoint(-5.0, lo), BPoint(5.0, hi));
+        std::vector<BPolygon> cut;
+        bg::intersection(to_boost(s, p), band, cut);
+        double oracle = 0.0;
+        for (const auto& c : cut) oracle += bg::area(c);
+        INFO(N << "-gon, trial " << trial);
+        REQUIRE(s.area_between(p, lo, hi) == Approx(oracle).margin(1e-12));
+    }
+    const RegularPolygon<N> s{0.7};
+    CHECK(s.area_between(Pose{Vec2{0.0, 0.0}, 0.3}, -1.0, 1.0) == Approx(s.area()));
+    CHECK(s.area_between(Pose{Vec2{0.0, 0.0}, 0.3}, 0.8, 1.0) == 0.0);
+}
+}  // namespace
+
+TEST_CASE("Area of a polygon between two horizontal lines against Boost.Geometry's intersection", "[geometry]") {
+    std::mt19937_64 rng(11);
+    check_area_between_against_boost<3>(rng);
+    check_area_between_against_boost<4>(rng);
+    check_area_between_against_boost<8>(rng);
+    check_area_between_against_boost<30>(rng);
+}
+
+TEST_CASE("Area of a disk between two horizontal lines: segments in closed form", "[geometry]") {
+    const Disk d{1.0};
+    const Pose p{Vec2{0.3, 2.0}, 0.0};
+    CHECK(d.area_between(p, 2.0, 5.0) == Approx(0.5 * std::numbers::pi));    // upper half
+    CHECK(d.area_between(p, -5.0, 5.0) == Approx(std::numbers::pi));
+    CHECK(d.area_between(p, 3.5, 5.0) == 0.0);
+    // the segment above y = 2.5 (height 1/2 above the centre): acos(1/2) − (1/2)(√3/2)
+    CHECK(d.area_between(p, 2.5, 9.0) == Approx(std::acos(0.5) - 0.25 * std::sqrt(3.0)));
+    // a 4096-gon inscribed in the disk approaches it from below (Boost.Geometry's area)
+    BPolygon fine;
+    for (int k = 0; k <= 4096; ++k) {
+        const double a = 2.0 * std::numbers::pi * (k % 4096) / 4096;
+        bg::append(fine.outer(), BPoint(0.3 + std::cos(a), 2.0 + std::sin(a)));
+    }
+    std::vector<BPolygon> cut;
+    bg::intersection(fine, bg::model::box<BPoint>(BPoint(-5.0, 1.6), BPoint(5.0, 2.7)), cut);
+    double oracle = 0.0;
+    for (const auto& c : cut) oracle += bg::area(c);
+    CHECK(d.area_between(p, 1.6, 2.7) == Approx(oracle).epsilon(1e-5));
 }

@@ -2,6 +2,7 @@
 // tractions of the walls (time averages over the last half of the strain).
 #include <catch2/catch.hpp>
 
+#include "gouge/analysis/bulk_window.hpp"
 #include "gouge/analysis/steady_state.hpp"
 #include "gouge/scene/shear_cell.hpp"
 
@@ -23,9 +24,15 @@ void check_cell(Law law, std::size_t n, double strain, bool restore, double over
     CHECK(nu0 > 0.78);
     CHECK(nu0 < 0.86);
     cell.start_shear();
-    std::vector<double> g, syy, sxy, wsxy, qp, conv, inum, overlap;
+    std::vector<double> g, syy, sxy, wsxy, qp, conv, inum, overlap, bsyy, bsxy, bsyx;
     while (cell.strain() < strain) {
         const auto c = cell.step();
+        const auto& sys = cell.system();
+        const auto b = measure_bulk(sys, cell.stepper().pair_contacts(), cell.stepper().wall_contacts(), cell.dt(),
+                                    BulkWindow{sys.wall[0].y + 3.0, sys.wall[1].y - 3.0}, cell.width());
+        bsyy.push_back(b.stress.yy);
+        bsxy.push_back(b.stress.xy);
+        bsyx.push_back(b.stress.yx);
         g.push_back(c.strain);
         syy.push_back(c.stress.yy);
         sxy.push_back(c.stress.xy);
@@ -41,6 +48,13 @@ void check_cell(Law law, std::size_t n, double strain, bool restore, double over
     INFO("sigma_yy " << m_syy.mean << " sigma_xy " << m_sxy.mean << " wall " << m_wall.mean << " q/p " << m_qp.mean);
     CHECK(m_syy.mean == Approx(s.pressure).epsilon(0.02));
     CHECK(m_sxy.mean == Approx(m_wall.mean).epsilon(0.02));
+    // the band away from the walls transmits the same tractions (momentum balance)
+    const auto b_syy = statistics_from(g, bsyy, from), b_sxy = statistics_from(g, bsxy, from);
+    const auto b_syx = statistics_from(g, bsyx, from);
+    INFO("bulk sigma_yy " << b_syy.mean << " +- " << b_syy.sem << " sigma_xy " << b_sxy.mean << " +- " << b_sxy.sem
+                          << " sigma_yx " << b_syx.mean);
+    CHECK(std::abs(b_syy.mean - s.pressure) < 3.0 * b_syy.sem + 0.01 * s.pressure);
+    CHECK(std::abs(b_sxy.mean - m_wall.mean) < 3.0 * b_sxy.sem + 0.01 * s.pressure);
     CHECK(m_qp.mean > 0.1);  // a frictional packing resists shear
     CHECK(m_qp.mean < 0.7);
     CHECK(statistics_from(g, conv, 0.0).mean > 0.95);  // capped steps end near tolerance (quad < 2 tol)

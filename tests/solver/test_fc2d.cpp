@@ -61,6 +61,24 @@ TEST_CASE("fc2d reader: all eleven Siconos problems, with their sizes and storag
     CHECK(p.mu[0] == Approx(0.9));
 }
 
+TEST_CASE("fc2d reader: a dense W is stored column-major, as Siconos stores it", "[fc2d][io]") {
+    // a non-symmetric W: a reader that takes the printed lines for rows reads its transpose
+    const auto p = parse_fc2d("2\n1\n0\n2\n2\n2\t2\n 1 3\n 2 4\n 0.5 -1\n 0.3\n", "column-major.dat");
+    CHECK(p.W.coeff(0, 0) == 1.0);
+    CHECK(p.W.coeff(1, 0) == 3.0);
+    CHECK(p.W.coeff(0, 1) == 2.0);
+    CHECK(p.W.coeff(1, 1) == 4.0);
+    // the slider-crank W is not symmetric: its first printed line is its first column
+    const auto s = read_fc2d(data_dir / "FC2D_SliderCrankLagrangian00000.dat");
+    CHECK(s.W.coeff(1, 0) == Approx(-4.642665883420582986e+02).epsilon(1e-15));
+    CHECK(s.W.coeff(0, 1) == Approx(-4.642662921766745967e+02).epsilon(1e-15));
+    CHECK(s.W.coeff(2, 1) == Approx(4.616596337492514976e+02).epsilon(1e-15));
+    CHECK(s.W.coeff(1, 2) == Approx(4.616593375838677957e+02).epsilon(1e-15));
+    // and the sparse-block writer keeps it as it is (column-major blocks)
+    const auto back = parse_fc2d(format_fc2d(s), "round trip");
+    CHECK((Eigen::MatrixXd(back.W) - Eigen::MatrixXd(s.W)).norm() == 0.0);
+}
+
 TEST_CASE("fc2d reader: broken files get an error naming the file, the line and what was expected", "[fc2d][io]") {
     const std::string good = text_of(data_dir / "FrictionContactProblem00394.dat");
     CHECK(error_of("") .find("broken.dat: line 1: the file ends where the dimension (2) was expected") == 0);

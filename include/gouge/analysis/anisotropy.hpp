@@ -8,16 +8,20 @@
 // θ ∈ [0, π) (a normal and its opposite are one orientation; f_n and f_t do
 // not change when i and j swap). Two estimators on the same contacts:
 //
-// * tensors: F = ⟨n⊗n⟩, χⁿ = ⟨f_n n⊗n⟩/⟨f_n⟩, χ = χⁿ + ⟨f_t sym(n⊗t)⟩/⟨f_n⟩.
-//   With A(T) = 2(T₁ − T₂)/(T₁ + T₂) from the principal values, the model
-//   above gives exactly A(F) = a_c, A(χⁿ) = (a_c + a_n)/(1 + a_c a_n/2) and
-//   A(χ) = (a_c + a_n + a_t)/(1 + a_c a_n/2) when the directions coincide;
-//   gouge inverts these exactly (to first order they are the usual
-//   a_c + a_n and a_c + a_n + a_t).
+// * tensors: F = ⟨n⊗n⟩, χⁿ = ⟨f_n n⊗n⟩/⟨f_n⟩, χ = χⁿ + ⟨f_t sym(n⊗t)⟩/⟨f_n⟩,
+//   with A(T) = 2(T₁ − T₂)/(T₁ + T₂) from the principal values. The study's
+//   definitions (Estrada et al. 2011, after Radjai et al. 1998 and Azéma et al.
+//   2007) are the first-order ones,
+//     a_c = A(F),  a_n = A(χⁿ) − A(F),  a_t = A(χ) − A(χⁿ),
+//   and the harmonic prediction of the shear strength q/p ≈ (a_c + a_n + a_t)/2
+//   = A(χ)/2 goes with them. The Fourier model above gives exactly
+//   A(χⁿ) = (a_c + a_n)/(1 + a_c a_n/2) and A(χ) = (a_c + a_n + a_t)/(1 + a_c a_n/2);
+//   gouge also inverts these (`Anisotropy::exact`), a different quantity whose
+//   consistent prediction is (a_c + a_n + a_t) / (2 (1 + a_c a_n/2)). The two
+//   differ at second order: a_n by about a_c a_n (a_c + a_n)/2.
 // * histograms: P(θ), ⟨f_n⟩(θ) and ⟨f_t⟩(θ) in `bins` classes of θ, fitted by
-//   linear least squares to the three forms above (P with its bin integrals).
-//
-// The harmonic prediction of the shear strength is q/p ≈ (a_c + a_n + a_t)/2.
+//   linear least squares to the three forms above (P with its bin integrals):
+//   estimates of the model's coefficients, so they agree with `exact`.
 #include <cmath>
 #include <vector>
 
@@ -28,12 +32,23 @@
 
 namespace gouge {
 
-/// Anisotropies and their directions (radians, in [0, π)).
+/// The three anisotropies of the Fourier model, as the exact inversion of the
+/// tensors (or the histogram fits) estimate them.
+struct FourierAnisotropy {
+    double a_c = 0.0, a_n = 0.0, a_t = 0.0;
+    /// (a_c + a_n + a_t) / (2 (1 + a_c a_n / 2)): the model's own q/p, as A(χ)/2.
+    [[nodiscard]] double harmonic_q_over_p() const { return 0.5 * (a_c + a_n + a_t) / (1.0 + 0.5 * a_c * a_n); }
+};
+
+/// Anisotropies and their directions (radians, in [0, π)). a_c, a_n, a_t are
+/// the study's first-order values (from the tensors) or the fitted
+/// coefficients (from the histograms); `exact` the tensors' exact inversion.
 struct Anisotropy {
     double a_c = 0.0, a_n = 0.0, a_t = 0.0;
     double theta_c = 0.0, theta_n = 0.0, theta_t = 0.0;
     double mean_fn = 0.0;   ///< ⟨f_n⟩ over the contacts
     std::size_t contacts = 0;
+    FourierAnisotropy exact;  ///< the exact inversion of the tensors (anisotropy_from_tensors only)
     /// (a_c + a_n + a_t) / 2.
     [[nodiscard]] double harmonic_q_over_p() const { return 0.5 * (a_c + a_n + a_t); }
 };
@@ -83,9 +98,12 @@ inline Anisotropy anisotropy_from_tensors(const std::vector<PairForce>& forces) 
     detail::tensor_anisotropy(F[0], F[1], F[2], a.a_c, a.theta_c);
     detail::tensor_anisotropy(Xn[0], Xn[1], Xn[2], An, a.theta_n);
     detail::tensor_anisotropy(X[0], X[1], X[2], A, theta_total);
-    a.a_n = (An - a.a_c) / (1.0 - 0.5 * a.a_c * An);
-    a.a_t = (A - An) * (1.0 + 0.5 * a.a_c * a.a_n);
+    a.a_n = An - a.a_c;  // first order: the study's definitions
+    a.a_t = A - An;
     a.theta_t = theta_total;
+    a.exact.a_c = a.a_c;  // the exact inversion of the Fourier model
+    a.exact.a_n = (An - a.a_c) / (1.0 - 0.5 * a.a_c * An);
+    a.exact.a_t = (A - An) * (1.0 + 0.5 * a.a_c * a.exact.a_n);
     return a;
 }
 

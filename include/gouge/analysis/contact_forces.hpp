@@ -17,6 +17,7 @@ struct PairForce {
     Vec2 normal{0.0, 1.0};       ///< unit normal
     double fn = 0.0;             ///< normal force (> 0 in compression)
     double ft = 0.0;             ///< tangential force along t = (−n_y, n_x)
+    Vec2 branch{0.0, 0.0};       ///< ℓ: centre of j to centre of i (minimum image)
 };
 
 /// Pair forces of a contact group, impulses divided by the time step h. Points
@@ -33,7 +34,7 @@ std::vector<PairForce> pair_forces(const ContactGroup<L>& pairs, double h) {
             out.back().ft += r.R[1] / h;
             continue;
         }
-        out.push_back({r.i, r.j, Vec2{r.nx, r.ny}, r.R[0] / h, r.R[1] / h});
+        out.push_back({r.i, r.j, Vec2{r.nx, r.ny}, r.R[0] / h, r.R[1] / h, pairs.branch[c]});
     }
     std::erase_if(out, [](const PairForce& f) { return !(f.fn > 0.0); });
     return out;

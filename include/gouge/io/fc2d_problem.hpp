@@ -7,8 +7,9 @@
 //   (u_n, u_t) = (u[2i], u[2i+1]), (r_n, r_t) = (r[2i], r[2i+1]) obeying
 //   Signorini–Coulomb with coefficient μ_i.
 //
-// Dense (storage 0), sparse-block (1) and CSparse-printed compressed-column
-// (2) matrices are read; gouge writes the sparse-block form. A malformed or
+// Dense (storage 0, values column-major), sparse-block (1, each block's
+// values column-major) and CSparse-printed compressed-column (2) matrices are
+// read, in Siconos's storage orders; gouge writes the sparse-block form. A malformed or
 // truncated file is rejected with gouge::Error naming the file, the line and
 // what was expected; nothing is read past the end.
 #include <Eigen/Sparse>
@@ -115,9 +116,12 @@ inline Fc2dProblem parse_fc2d(std::string text, const std::string& name) {
         in.integer("the number of rows of W again", n, n);
         in.integer("the number of columns of W again", n, n);
         require(n <= 20000, name + ": a dense W of more than 20000 rows is not read (use a sparse storage)");
-        // the entries as printed, one matrix row after another
-        for (long i = 0; i < n; ++i)
-            for (long j = 0; j < n; ++j) {
+        // Siconos stores a dense matrix column-major (entry (i, j) at i + j n) and
+        // writes and reads it in that order (NM_write_in_file, NM_new_from_file in
+        // numerics/src/linalg/NumericsMatrix.c); its line breaks are cosmetic, so a
+        // printed "line" is a column of W
+        for (long j = 0; j < n; ++j)
+            for (long i = 0; i < n; ++i) {
                 const double x = in.number("an entry of the dense W");
                 if (x != 0.0) t.emplace_back(static_cast<int>(i), static_cast<int>(j), x);
             }

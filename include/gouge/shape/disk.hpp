@@ -1,8 +1,11 @@
 #pragma once
 // The disk shape policy (physics.md §1): area πR², I = mR²/2.
+#include <algorithm>
+#include <cmath>
 #include <numbers>
 
 #include "gouge/core/error.hpp"
+#include "gouge/core/types.hpp"
 #include "gouge/shape/concepts.hpp"
 
 namespace gouge {
@@ -15,6 +18,16 @@ struct Disk {
     [[nodiscard]] double area() const { return std::numbers::pi * radius * radius; }
     /// I/m = R²/2 for a uniform disk.
     [[nodiscard]] double inertia_per_mass() const { return 0.5 * radius * radius; }
+    /// Area of the part of the disk at `p` between the lines y = lo and y = hi
+    /// (lo ≤ hi): the difference of two circular segments, A(η) = R² acos(−η/R)
+    /// + η √(R² − η²) being the area below the height η above the centre.
+    [[nodiscard]] double area_between(const Pose& p, double lo, double hi) const {
+        auto below = [&](double y) {
+            const double e = std::clamp(y - p.x.y(), -radius, radius);
+            return radius * radius * std::acos(-e / radius) + e * std::sqrt(std::max(0.0, radius * radius - e * e));
+        };
+        return std::max(0.0, below(hi) - below(lo));
+    }
     /// The disk is its own bounding circle.
     [[nodiscard]] double bounding_radius() const { return radius; }
     /// The disk of diameter d (the size a size distribution draws).

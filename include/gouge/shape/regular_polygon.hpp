@@ -38,6 +38,30 @@ struct RegularPolygon {
         const double a = p.theta + 2.0 * std::numbers::pi * k / N;
         return p.x + radius * Vec2(std::cos(a), std::sin(a));
     }
+    /// Area of the part of the polygon at `p` between the lines y = lo and y = hi
+    /// (lo ≤ hi): the polygon clipped by both half-planes (Sutherland & Hodgman,
+    /// CACM 17, 1974), then the shoelace formula.
+    [[nodiscard]] double area_between(const Pose& p, double lo, double hi) const {
+        if (p.x.y() - radius >= lo && p.x.y() + radius <= hi) return area();
+        Vec2 a[N + 2], b[N + 2];  // clipping a convex N-gon by one line adds at most one vertex
+        int n = 0;
+        for (int k = 0; k < N; ++k) a[n++] = vertex(p, k);
+        auto clip = [](const Vec2* in, int count, Vec2* out, double level, double side) {
+            int m = 0;
+            for (int k = 0; k < count; ++k) {
+                const Vec2 &u = in[k], &v = in[(k + 1) % count];
+                const double du = side * (u.y() - level), dv = side * (v.y() - level);
+                if (du >= 0.0) out[m++] = u;
+                if ((du >= 0.0) != (dv >= 0.0)) out[m++] = u + (v - u) * (du / (du - dv));
+            }
+            return m;
+        };
+        n = clip(a, n, b, lo, 1.0);   // keep y ≥ lo
+        n = clip(b, n, a, hi, -1.0);  // keep y ≤ hi
+        double twice = 0.0;
+        for (int k = 0; k < n; ++k) twice += cross(a[k], a[(k + 1) % n]);
+        return 0.5 * std::abs(twice);
+    }
     /// Outward unit normal of side k (from vertex k to vertex k + 1).
     [[nodiscard]] static Vec2 side_normal(const Pose& p, int k) {
         const double a = p.theta + std::numbers::pi * (2 * k + 1) / N;
