@@ -30,6 +30,7 @@ struct Options {
     double mu_s = 0.4, mu_r = 0.0;
     int threads = 1;
     std::string shape = "disk";
+    std::string cell_kind = "walls";
     int sides = 6;
     long vtk_every = 0;
     std::vector<long> fc2d_at;  // shear steps whose pair problem is written in Siconos's fc2d format
@@ -111,7 +112,7 @@ nlohmann::json trajectory_settings(const Options& o) {
             {"restore-penetration", c.restore_penetration}, {"overlap-correction", c.overlap_correction}, {"alert", c.alert}, {"tol", c.tolerance},
             {"max-iter", c.max_iterations}, {"wall-mass", c.wall_mass}, {"seed", c.seed}, {"mu-s", o.mu_s},
             {"mu-r", o.mu_r}, {"shape", o.shape}, {"sides", o.sides}, {"vtk-every", o.vtk_every},
-            {"threads", o.threads}, {"bulk-margin", o.bulk_margin},
+            {"threads", o.threads}, {"bulk-margin", o.bulk_margin}, {"cell", o.cell_kind},
             {"profile-classes", o.profile_classes}, {"version", gouge::version_string}};
 }
 
@@ -166,7 +167,7 @@ int run(const Options& o, Law law) {
         if (!cell.compacted()) fmt::print("warning: the packing did not come to rest within the compaction cap\n");
         cell.start_shear();
     }
-    if (2.0 * o.bulk_margin >= 0.9 * cell.thickness()) {
+    if (!cell.lees_edwards() && 2.0 * o.bulk_margin >= 0.9 * cell.thickness()) {
         fmt::print(stderr, "gouge-shear: error: --bulk-margin {} leaves no bulk window in a cell {:.2f} d high "
                    "(it must be below {:.2f})\n", o.bulk_margin, cell.thickness(), 0.45 * cell.thickness());
         return 2;
@@ -276,9 +277,13 @@ int run(const Options& o, Law law) {
         series["ac_x"].push_back(a.exact.a_c), series["an_x"].push_back(a.exact.a_n);
         series["at_x"].push_back(a.exact.a_t), series["harm_x"].push_back(a.exact.harmonic_q_over_p());
         // the bulk: the band away from the walls
-        const double y0 = sys.wall[0].y, y1 = sys.wall[1].y;
+        // (Lees–Edwards: the whole cell, periodic in y)
+        const double y0 = cell.bottom(), y1 = y0 + cell.thickness();
+        const gouge::BulkWindow window = cell.lees_edwards()
+                                             ? gouge::BulkWindow{0.0, y1, y1}
+                                             : gouge::BulkWindow{y0 + o.bulk_margin, y1 - o.bulk_margin};
         const auto b = gouge::measure_bulk(sys, sc.stepper().pair_contacts(), sc.stepper().wall_contacts(), dt,
-                                           gouge::BulkWindow{y0 + o.bulk_margin, y1 - o.bulk_margin}, cell.width());
+                                           window, cell.width());
         const auto& ba = b.anisotropy;
         for (const auto& [key, v] : std::initializer_list<std::pair<const char*, double>>{
                  {"b_qp", b.inv.q_over_p}, {"b_nu", b.solid_fraction}, {"b_z", b.z.z}, {"b_zb", b.z.z_backbone},
@@ -293,7 +298,8 @@ int run(const Options& o, Law law) {
         if (c.strain >= 0.5 * s.strain) {
             pdf.add(forces);
             bulk_pdf.add(b.forces);
-            profiles.add(sys, y0, y1 - y0, cell.width(), cell.shear_rate() * (y1 - y0), cell.shear_rate());
+            profiles.add(sys, y0, y1 - y0, cell.width(), cell.shear_rate() * (y1 - y0), cell.shear_rate(),
+                         cell.lees_edwards());
         }
         csv.row({double(st.step), c.strain, c.time, c.inv.q_over_p, c.inv.p, c.inv.q, c.solid_fraction, c.stress.xx,
                  c.stress.xy, c.stress.yx, c.stress.yy, c.inv.angle, c.inv.asymmetry, c.wall_syy, c.wall_sxy,
@@ -424,10 +430,13 @@ int run(const Options& o, Law law) {
     };
     const auto pdf_fit = pdf.fit(o.pdf);
     j["pdf"] = pdf_json(pdf);
-    j["bulk"] = {{"margin", o.bulk_margin},
-                 {"window", "particles whose centre is more than the margin from both walls (stress: Love's sum over "
-                            "them; solid fraction: the particles' area inside the window; anisotropies and PDF: the "
-                            "pairs whose branch midpoint is inside); docs/method.md"},
+    j["cell"] = cell.lees_edwards() ? "lees-edwards" : "walls";
+    j["bulk"] = {{"margin", cell.lees_edwards() ? 0.0 : o.bulk_margin},
+                 {"window", cell.lees_edwards()
+                                ? "the whole Lees-Edwards cell (no walls)"
+                                : "particles whose centre is more than the margin from both walls (stress: Love's sum "
+                                  "over them; solid fraction: the particles' area inside the window; anisotropies and "
+                                  "PDF: the pairs whose branch midpoint is inside); docs/method.md"},
                  {"particles", stat("b_n")},
                  {"q_over_p", stat("b_qp")},
                  {"solid_fraction", stat("b_nu")},
@@ -615,6 +624,8 @@ int main(int argc, char** argv) {
         .option("seed", seed, "random seed", 0, std::numeric_limits<long long>::max())
         .option("threads", o.threads, "NLGS threads (strips of the cell; deterministic for a given count)", 1, 64)
         .option("shape", o.shape, "particle shape", {"disk", "polygon"})
+        .option("cell", o.cell_kind, "the cell: rough walls (the study's), or wall-free Lees-Edwards",
+                {"walls", "lees-edwards"})
         .option("sides", o.sides, "sides of the polygons: 3-8, 10, 12, 15, 20, 30 or 60", 3, 60)
         .option("out", o.out, "output directory")
         .option("max-overlap", o.guard.max_overlap, "stop when an overlap exceeds this (in d; 0: never)", 0.0, 1e6)
@@ -646,6 +657,7 @@ int main(int argc, char** argv) {
         c.particles = static_cast<std::size_t>(particles);
         c.seed = static_cast<std::uint64_t>(seed);
         c.threads = o.threads;
+        c.lees_edwards = o.cell_kind == "lees-edwards";
         if (c.d_min > c.d_max) throw gouge::UsageError("--dmin (" + fmt::format("{}", c.d_min) +
                                                        ") must not exceed --dmax (" + fmt::format("{}", c.d_max) + ")");
         if (o.out.empty()) throw gouge::UsageError("--out: the output directory must not be empty");

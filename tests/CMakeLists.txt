@@ -15,6 +15,7 @@ add_executable(gouge-tests
   analysis/test_microstructure.cpp
   scene/test_shear_cell.cpp
   scene/test_bulk.cpp
+  scene/test_lees_edwards.cpp
   static/test_concepts.cpp)
 target_link_libraries(gouge-tests PRIVATE gouge::gouge gouge_project_options Catch2::Catch2)
 target_compile_definitions(gouge-tests PRIVATE GOUGE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")

@@ -21,6 +21,7 @@
 // * Anisotropies and force PDF: the pairs whose branch vector's midpoint lies
 //   in the band.
 // A band covering the whole cell gives the whole-cell values.
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -32,11 +33,16 @@
 
 namespace gouge {
 
-/// A horizontal band lo ≤ y < hi.
+/// A horizontal band lo ≤ y < hi; in a cell periodic in y with period
+/// `period` (> 0), y is taken modulo the period first.
 struct BulkWindow {
     double lo = 0.0, hi = 0.0;
+    double period = 0.0;  ///< the cell's period in y (Lees–Edwards); 0: not periodic
     /// Whether height y lies in the band.
-    [[nodiscard]] bool contains(double y) const { return y >= lo && y < hi; }
+    [[nodiscard]] bool contains(double y) const {
+        if (period > 0.0) y = lo + (y - lo) - period * std::floor((y - lo) / period);
+        return y >= lo && y < hi;
+    }
     /// hi − lo.
     [[nodiscard]] double height() const { return hi - lo; }
 };
@@ -96,7 +102,15 @@ template <ContactLaw... L>
 template <Shape S>
 [[nodiscard]] double solid_fraction_in(const System<S>& sys, const BulkWindow& w, double width) {
     double a = 0.0;
-    for (std::size_t i = 0; i < sys.particle_count(); ++i) a += sys.shape[i].area_between(sys.pose[i], w.lo, w.hi);
+    for (std::size_t i = 0; i < sys.particle_count(); ++i) {
+        a += sys.shape[i].area_between(sys.pose[i], w.lo, w.hi);
+        if (w.period > 0.0)  // the parts of the images above and below
+            for (const double k : {-1.0, 1.0}) {
+                Pose image = sys.pose[i];
+                image.x.y() += k * w.period;
+                a += sys.shape[i].area_between(image, w.lo, w.hi);
+            }
+    }
     return a / (width * w.height());
 }
 

@@ -39,20 +39,27 @@ public:
     }
 
     /// Adds the state of `sys` between y0 and y0 + H, with the width L, the
-    /// imposed velocity V across the height and the shear rate γ̇.
+    /// imposed velocity V across the height and the shear rate γ̇. In a cell
+    /// periodic in y (`periodic`: Lees–Edwards), the parts of the particles'
+    /// images above and below (velocities v ± V) count too.
     template <Shape S>
-    void add(const System<S>& sys, double y0, double H, double L, double V, double rate) {
+    void add(const System<S>& sys, double y0, double H, double L, double V, double rate, bool periodic = false) {
         const double dy = H / n_;
         for (std::size_t i = 0; i < sys.particle_count(); ++i) {
-            const Pose& p = sys.pose[i];
-            const double r = sys.shape[i].bounding_radius();
-            const int first = std::max(0, static_cast<int>(std::floor((p.x.y() - r - y0) / dy)));
-            const int last = std::min(n_ - 1, static_cast<int>(std::floor((p.x.y() + r - y0) / dy)));
-            for (int k = first; k <= last; ++k) {
-                const double a = sys.shape[i].area_between(p, y0 + k * dy, y0 + (k + 1) * dy);
-                area_[k] += a;
-                vx_[k] += a * sys.motion[i].vx / V;
-                w_[k] += a * sys.motion[i].w / rate;
+            for (const int image : {0, -1, 1}) {
+                if (image != 0 && !periodic) continue;
+                Pose p = sys.pose[i];
+                p.x.y() += image * H;
+                const double vx = sys.motion[i].vx + image * V;
+                const double r = sys.shape[i].bounding_radius();
+                const int first = std::max(0, static_cast<int>(std::floor((p.x.y() - r - y0) / dy)));
+                const int last = std::min(n_ - 1, static_cast<int>(std::floor((p.x.y() + r - y0) / dy)));
+                for (int k = first; k <= last; ++k) {
+                    const double a = sys.shape[i].area_between(p, y0 + k * dy, y0 + (k + 1) * dy);
+                    area_[k] += a;
+                    vx_[k] += a * vx / V;
+                    w_[k] += a * sys.motion[i].w / rate;
+                }
             }
         }
         for (int k = 0; k < n_; ++k) band_area_[k] += L * dy;

@@ -63,12 +63,12 @@ NetworkPicture network_picture(const System<S>& sys, const ContactGroup<P>& pair
         pic.particles.push_back(network_particle(sys.shape[i], sys.pose[i], floating[i] != 0));
     for (const auto& f : pair_forces(pairs, h)) {
         const Vec2 a = sys.pose[f.i].x, b = sys.pose[f.j].x;
-        const Vec2 d = sys.box.minimum_image(a - b);
+        const Vec2 d = sys.minimum_image(a - b);
         pic.edges.push_back({a, a - d, b, b + d, f.fn});
     }
     pic.width = sys.box.width;
     pic.y0 = sys.wall.size() > 0 ? sys.wall[0].y : 0.0;
-    pic.y1 = sys.wall.size() > 1 ? sys.wall[1].y : pic.y0 + 1.0;
+    pic.y1 = sys.lees_edwards ? sys.lees_edwards->height : sys.wall.size() > 1 ? sys.wall[1].y : pic.y0 + 1.0;
     return pic;
 }
 

@@ -51,14 +51,16 @@ public:
                              "--max-unconverged-steps; last quad norm {:.3g})",
                              unconverged_, s_.max_unconverged_steps, r.solve.quad));
         const auto& sys = cell.system();
-        const double y0 = sys.wall[0].y - s_.escape_margin, y1 = sys.wall[1].y + s_.escape_margin;
+        const bool walled = sys.wall.size() >= 2;  // a Lees–Edwards cell has none to escape
+        const double y0 = walled ? sys.wall[0].y - s_.escape_margin : -INFINITY;
+        const double y1 = walled ? sys.wall[1].y + s_.escape_margin : INFINITY;
         for (std::size_t i = 0; i < sys.particle_count(); ++i) {
             const auto& p = sys.pose[i];
             const auto& m = sys.motion[i];
             if (!std::isfinite(p.x.x()) || !std::isfinite(p.x.y()) || !std::isfinite(p.theta) || !std::isfinite(m.vx) ||
                 !std::isfinite(m.vy) || !std::isfinite(m.w))
                 fail(fmt::format("particle {} has a non-finite position or velocity", i));
-            if (s_.escape_margin > 0.0 && (p.x.y() < y0 || p.x.y() > y1))
+            if (walled && s_.escape_margin > 0.0 && (p.x.y() < y0 || p.x.y() > y1))
                 fail(fmt::format("particle {} left the cell (y = {:.4g}, walls at {:.4g} and {:.4g}, margin {} d)", i,
                                  p.x.y(), sys.wall[0].y, sys.wall[1].y, s_.escape_margin));
         }

@@ -10,6 +10,12 @@
 // compaction by the top wall under σ_n with frictionless particles (so that
 // the packing is dense and isotropic), until the particles are at rest.
 // Shear: V = γ̇ H with γ̇ = I / (d √(ρ/σ_n)) from the target inertial number I.
+//
+// With `lees_edwards` the cell has no walls: it is periodic in y too, its
+// image rows slide at V = γ̇ H (Lees & Edwards 1972) and its height H is the
+// degree of freedom of mass M loaded by σ_n L (core/lees_edwards.hpp): the same
+// particles, laws, solver and analysis in homogeneous shear, the scene that
+// bulk rheology needs.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -52,12 +58,13 @@ struct ShearCellSettings {
     double alert = 0.02;             ///< alert distance / d
     double tolerance = 1.666e-4;     ///< NLGS tolerance (quad norm)
     int max_iterations = 2000;       ///< NLGS iteration cap
-    double wall_mass = 0.0;          ///< top wall mass; 0: ρ L d (one layer of grains)
+    double wall_mass = 0.0;          ///< top wall mass (or the Lees–Edwards height's); 0: ρ L d (one layer of grains)
     double loose_fraction = 0.5;     ///< solid fraction of the random placement
     int compaction_max_steps = 20000;  ///< cap on compaction steps
     double compaction_tolerance = 0.0;  ///< NLGS tolerance of the compaction; 0: `tolerance`
     std::uint64_t seed = 1;          ///< random seed
     int threads = 1;                 ///< NLGS threads of the shear (the compaction is serial)
+    bool lees_edwards = false;       ///< a wall-free Lees–Edwards cell instead of rough walls
 
     /// Throws gouge::Error naming the first invalid setting.
     void validate() const {
@@ -117,8 +124,12 @@ public:
         for (std::size_t k = 0; k < d.size(); ++k)
             sys_.add_particle(S::from_diameter(d[k]), Pose{centre[k], angle(rng_)}, s_.density);
         wall_mass_ = s_.wall_mass > 0.0 ? s_.wall_mass : s_.density * width_ * 1.0;
-        sys_.add_wall(HorizontalWall{0.0, 1.0, 0.0});
-        sys_.add_wall(HorizontalWall{height, -1.0, 0.0}, {0.0, 0.0}, wall_mass_, {0.0, -s_.pressure * width_});
+        if (s_.lees_edwards) {  // the placement keeps every disk r from y = 0 and y = H: no overlap across
+            sys_.add_lees_edwards(height, 0.0, wall_mass_, -s_.pressure * width_);
+        } else {
+            sys_.add_wall(HorizontalWall{0.0, 1.0, 0.0});
+            sys_.add_wall(HorizontalWall{height, -1.0, 0.0}, {0.0, 0.0}, wall_mass_, {0.0, -s_.pressure * width_});
+        }
         const double gamma_rate = s_.inertial_number / (mean_diameter_ * std::sqrt(s_.density / s_.pressure));
         shear_rate_ = gamma_rate;
         dt_ = s_.dt > 0.0 ? s_.dt : s_.strain_per_step / gamma_rate;
@@ -148,7 +159,7 @@ public:
         compacted_ = false;
         for (; k < s_.compaction_max_steps; ++k) {
             initial_overlap_ = stepper.step(sys_).max_overlap;
-            BodyMotion& top = sys_.motion[sys_.wall_body(1)];
+            BodyMotion& top = sys_.motion[top_body()];
             top.vy = std::max(top.vy, -v_cap);  // a falling wall must not outrun the alert distance
             if (progress && k % 200 == 0) progress(k, thickness());
             window_sum += thickness();
@@ -171,14 +182,22 @@ public:
         stepper_.emplace(law_, RoughWall{}, step_settings());
         const double H = thickness();
         const double V = shear_rate_ * H;
+        // the linear profile, from the bottom wall up (Lees–Edwards: about the middle, no net momentum)
+        const double y_rest = sys_.lees_edwards ? 0.5 * H : sys_.wall[0].y;
         for (std::size_t i = 0; i < sys_.particle_count(); ++i) {
-            sys_.motion[i].vx = V * (sys_.pose[i].x.y() - sys_.wall[0].y) / H;
+            sys_.motion[i].vx = V * (sys_.pose[i].x.y() - y_rest) / H;
             sys_.motion[i].vy = 0.0;
             sys_.motion[i].w = -0.5 * shear_rate_;
         }
-        sys_.motion[sys_.wall_body(1)].vx = V;
-        sys_.motion[sys_.wall_body(1)].vy = 0.0;
-        sys_.wall[1].shift = 0.0;
+        sys_.motion[top_body()].vx = V;
+        sys_.motion[top_body()].vy = 0.0;
+        if (sys_.lees_edwards) {
+            sys_.lees_edwards->shift = 0.0;
+            sys_.lees_edwards->displacement = 0.0;
+            sys_.lees_edwards->shear_rate = shear_rate_;
+        } else {
+            sys_.wall[1].shift = 0.0;
+        }
         time_ = 0.0;
     }
 
@@ -197,13 +216,16 @@ public:
         c.inv = invariants(c.stress);
         c.solid_fraction = particle_area_ / volume;
         c.z = coordination(sys_.particle_count(), pairs, walls);
-        const std::uint32_t top = sys_.wall_body(1);
+        // the top wall's force on the particles (Lees–Edwards: the images' above, across y = H)
+        const std::uint32_t top = top_body();
         double fx = 0.0, fy = 0.0;
-        for (const auto& r : walls.rows) {
-            if (r.j != top) continue;
+        auto add_force = [&](const auto& r) {
             fx += (r.nx * r.R[0] - r.ny * r.R[1]) / dt_;
             fy += (r.ny * r.R[0] + r.nx * r.R[1]) / dt_;
-        }
+        };
+        for (const auto& r : walls.rows)
+            if (r.j == top) add_force(r);
+        for (const auto& r : stepper_->image_contacts().rows) add_force(r);
         c.wall_sxy = -fx / width_;
         c.wall_syy = -fy / width_;
         c.inertial_number = c.inv.p > 0.0 ? shear_rate_ * mean_diameter_ * std::sqrt(s_.density / c.inv.p) : NAN;
@@ -236,6 +258,10 @@ public:
         a.put(pose);
         a.put(sys_.motion);
         a.put(sys_.wall);
+        if (sys_.lees_edwards) {
+            const LeesEdwards& le = *sys_.lees_edwards;
+            a.put(le.height), a.put(le.shift), a.put(le.displacement);
+        }
         a.put(time_);
         a.put(initial_overlap_);
         a.put(static_cast<std::uint8_t>(compacted_));
@@ -260,6 +286,11 @@ public:
                 "checkpoint: the number of bodies differs");
         sys_.motion = std::move(motion);
         sys_.wall = std::move(wall);
+        if (sys_.lees_edwards) {
+            LeesEdwards& le = *sys_.lees_edwards;
+            a.get(le.height), a.get(le.shift), a.get(le.displacement);
+            le.shear_rate = shear_rate_;
+        }
         a.get(time_);
         a.get(initial_overlap_);
         std::uint8_t c = 0;
@@ -280,13 +311,25 @@ public:
             const double v[2] = {w.y, w.shift};
             h = fnv1a(v, sizeof v, h);
         }
+        if (sys_.lees_edwards) {
+            const double v[3] = {sys_.lees_edwards->height, sys_.lees_edwards->shift, sys_.lees_edwards->displacement};
+            h = fnv1a(v, sizeof v, h);
+        }
         return h;
     }
 
     /// γ = Δx / H.
-    [[nodiscard]] double strain() const { return sys_.wall[1].shift / thickness(); }
-    /// H, the distance between the walls.
-    [[nodiscard]] double thickness() const { return sys_.wall[1].y - sys_.wall[0].y; }
+    [[nodiscard]] double strain() const {
+        return (sys_.lees_edwards ? sys_.lees_edwards->displacement : sys_.wall[1].shift) / thickness();
+    }
+    /// H, the distance between the walls (or the Lees–Edwards period in y).
+    [[nodiscard]] double thickness() const {
+        return sys_.lees_edwards ? sys_.lees_edwards->height : sys_.wall[1].y - sys_.wall[0].y;
+    }
+    /// y of the cell's bottom (the bottom wall, or 0).
+    [[nodiscard]] double bottom() const { return sys_.lees_edwards ? 0.0 : sys_.wall[0].y; }
+    /// Whether the cell is a wall-free Lees–Edwards cell.
+    [[nodiscard]] bool lees_edwards() const { return sys_.lees_edwards.has_value(); }
     /// L.
     [[nodiscard]] double width() const { return width_; }
     /// The time step h.
@@ -311,6 +354,10 @@ public:
     [[nodiscard]] const ShearCellSettings& settings() const { return s_; }
 
 private:
+    // The body driven at V and loaded by σ_n L: the top wall, or the Lees–Edwards height.
+    [[nodiscard]] std::uint32_t top_body() const {
+        return sys_.lees_edwards ? sys_.lees_edwards->body : sys_.wall_body(1);
+    }
     std::uint64_t radius_hash() const {
         std::uint64_t h = fnv1a_basis;
         for (const auto& sh : sys_.shape) h = fnv1a(&sh.radius, sizeof sh.radius, h);

@@ -17,7 +17,12 @@
 //      x ← x + h (θ v_new + (1 − θ) v_old).
 // Particle–particle contacts follow PairLaw, particle–wall contacts WallLaw:
 // a scene whose particles have no rolling friction carries no third unknown
-// for them.
+// for them. A Lees–Edwards cell (sys.lees_edwards) is periodic in y too: the
+// particles within reach of its bottom get images above its top for the
+// detection, the pairs found through them are solved with the height as a
+// third body (image_contacts.hpp), and particles leaving through the top or
+// the bottom come back through the other side with the images' velocity
+// subtracted or added (Lees & Edwards 1972).
 #include <chrono>
 #include <memory>
 #include <cmath>
@@ -31,6 +36,7 @@
 #include "gouge/collide/wall.hpp"
 #include "gouge/core/error.hpp"
 #include "gouge/solver/contact_group.hpp"
+#include "gouge/solver/image_contacts.hpp"
 #include "gouge/solver/nlgs.hpp"
 #include "gouge/solver/parallel_nlgs.hpp"
 #include "gouge/solver/step_report.hpp"
@@ -98,11 +104,18 @@ public:
         walls_.impulses_by_key(previous_walls_);
         pairs_.clear();
         walls_.clear();
+        images_.clear();
         // the narrow phase's frames go straight into contact rows (no frame array is kept)
         const double beta = settings_.restore_penetration ? 1.0 : settings_.overlap_correction;
         std::size_t side_side = 0;
+        const LeesEdwards* le = sys.lees_edwards ? &*sys.lees_edwards : nullptr;
+        if (le) add_images_above(sys, *le, n);
         grid_.build(centre_, bound_, sys.box, settings_.alert);
         grid_.for_each_pair([&](std::uint32_t i, std::uint32_t j, const Vec2& d) {
+            if (j >= n) {  // j is an image above the cell: a contact across the sliding boundary
+                if (i < n) add_image_contacts(sys, i, image_of_[j - n], d, h, beta);
+                return;
+            }
             FramePair fp;
             const Pose image_j{predicted_[i].x - d, predicted_[j].theta};
             collide(sys.shape[i], predicted_[i], sys.shape[j], image_j, settings_.alert, fp);
@@ -132,12 +145,14 @@ public:
         const auto t1 = clock::now();
 
         // 2. warm start
-        rep.persistent_contacts = pairs_.warm_start_from(previous_pairs_) + walls_.warm_start_from(previous_walls_);
-        rep.pair_contacts = pairs_.size();
+        rep.persistent_contacts = pairs_.warm_start_from(previous_pairs_) + walls_.warm_start_from(previous_walls_) +
+                                  images_.warm_start_from(previous_pairs_);
+        rep.pair_contacts = pairs_.size() + images_.size();
         rep.side_side_pairs = side_side;
         rep.wall_contacts = walls_.size();
         for (double g : pairs_.gap) rep.max_overlap = std::max(rep.max_overlap, -g);
         for (double g : walls_.gap) rep.max_overlap = std::max(rep.max_overlap, -g);
+        for (double g : images_.gap) rep.max_overlap = std::max(rep.max_overlap, -g);
         const auto t2 = clock::now();
 
         // 3. free velocities, warm start
@@ -151,9 +166,17 @@ public:
         }
         apply_impulses(pairs_, std::span<BodyMotion>(sys.motion));
         apply_impulses(walls_, std::span<BodyMotion>(sys.motion));
+        if (le) {
+            BodyMotion& m = sys.motion[le->body];
+            m.vy += h * m.imy * le->load;
+        }
+        ImageContacts<PairLaw> images{images_, le ? le->body : 0};
+        if (le) apply_impulses(images, std::span<BodyMotion>(sys.motion));
 
-        // 4. NLGS
-        if (settings_.threads > 1) {
+        // 4. NLGS (a Lees–Edwards cell's on one thread: the parallel strips do not wrap in y yet)
+        if (le) {
+            rep.solve = nlgs(std::span<BodyMotion>(sys.motion), settings_.nlgs, pairs_, walls_, images);
+        } else if (settings_.threads > 1) {
             if (!team_) team_ = std::make_shared<ThreadTeam>(settings_.threads);
             double reach = 0.0;
             for (double b : bound_) reach = std::max(reach, b);
@@ -167,9 +190,16 @@ public:
             rep.solve = nlgs(std::span<BodyMotion>(sys.motion), settings_.nlgs, pairs_, walls_);
         }
         const auto t3 = clock::now();
-        rep.natural_map_error = settings_.compute_error
-                                    ? natural_map_error(std::span<const BodyMotion>(sys.motion), pairs_, walls_)
-                                    : NAN;
+        rep.natural_map_error =
+            !settings_.compute_error ? NAN
+            : le                     ? natural_map_error(std::span<const BodyMotion>(sys.motion), pairs_, walls_, images)
+                                     : natural_map_error(std::span<const BodyMotion>(sys.motion), pairs_, walls_);
+        if (le) {  // the analysis and the next warm start read the image contacts as pairs
+            pairs_.rows.insert(pairs_.rows.end(), images_.rows.begin(), images_.rows.end());
+            pairs_.branch.insert(pairs_.branch.end(), images_.branch.begin(), images_.branch.end());
+            pairs_.gap.insert(pairs_.gap.end(), images_.gap.begin(), images_.gap.end());
+            pairs_.key.insert(pairs_.key.end(), images_.key.begin(), images_.key.end());
+        }
         rep.natural_map_error_walls = settings_.compute_error
                                           ? natural_map_error(std::span<const BodyMotion>(sys.motion), walls_)
                                           : NAN;
@@ -194,6 +224,7 @@ public:
             sys.wall[k].y += h * (th * m.vy + (1.0 - th) * o.vy);
             sys.wall[k].shift += h * (th * m.vx + (1.0 - th) * o.vx);
         }
+        if (le) slide_and_wrap(sys);
         const auto t4 = clock::now();
         rep.seconds_detect = seconds(t0, t1);
         rep.seconds_build = seconds(t1, t2);
@@ -204,6 +235,9 @@ public:
 
     /// Particle–particle contacts of the last step.
     [[nodiscard]] const ContactGroup<PairLaw>& pair_contacts() const { return pairs_; }
+    /// The contacts of the last step across a Lees–Edwards cell's sliding
+    /// boundary (also among pair_contacts(); body j seen through its image above).
+    [[nodiscard]] const ContactGroup<PairLaw>& image_contacts() const { return images_; }
     /// Particle–wall contacts of the last step.
     [[nodiscard]] const ContactGroup<WallLaw>& wall_contacts() const { return walls_; }
     /// The settings in use.
@@ -224,6 +258,70 @@ public:
     }
 
 private:
+    // Images above the cell's top of the particles within reach of its bottom,
+    // at the predicted configuration: appended to the detection's centres.
+    void add_images_above(const System<S>& sys, const LeesEdwards& le, std::size_t n) {
+        const double h = settings_.dt, th = settings_.theta;
+        const BodyMotion& m = sys.motion[le.body];
+        const Vec2 offset{le.shift + (1.0 - th) * h * m.vx, le.height + (1.0 - th) * h * m.vy};
+        double reach = 0.0;
+        for (std::size_t i = 0; i < n; ++i) reach = std::max(reach, bound_[i]);
+        reach = 2.0 * reach + settings_.alert;
+        require(offset.y() > 2.0 * reach, "step: a Lees–Edwards cell must be higher than twice the contact reach");
+        image_of_.clear();
+        for (std::uint32_t i = 0; i < n; ++i)
+            if (predicted_[i].x.y() < reach) {
+                centre_.push_back(predicted_[i].x + offset);
+                bound_.push_back(bound_[i]);
+                image_of_.push_back(i);
+            }
+    }
+    // The contacts of particle i with the image of particle j above the cell
+    // (d = x_i − x_image, minimum image in x).
+    void add_image_contacts(const System<S>& sys, std::uint32_t i, std::uint32_t j, const Vec2& d, double h,
+                            double beta) {
+        FramePair fp;
+        const Pose image_j{predicted_[i].x - d, predicted_[j].theta};
+        collide(sys.shape[i], predicted_[i], sys.shape[j], image_j, settings_.alert, fp);
+        for (int k = 0; k < fp.count; ++k) {
+            ContactFrame f = fp.frame[k];
+            f.i = i;
+            f.j = j;
+            images_.add(f, pair_law_, sys.motion, h, beta);
+            add_height_mass(images_.rows.back(), sys.motion[sys.lees_edwards->body]);
+        }
+    }
+    // The height and the shift of a Lees–Edwards cell by the θ-method, then the
+    // particles that left through the top or the bottom back into the cell.
+    void slide_and_wrap(System<S>& sys) const {
+        const double h = settings_.dt, th = settings_.theta;
+        LeesEdwards& le = *sys.lees_edwards;
+        BodyMotion& m = sys.motion[le.body];
+        const BodyMotion& o = old_[le.body];
+        if (!std::isfinite(m.vy)) throw Error("step: the velocity of the Lees–Edwards height is not finite");
+        le.height += h * (th * m.vy + (1.0 - th) * o.vy);
+        const double dx = h * (th * m.vx + (1.0 - th) * o.vx);
+        le.displacement += dx;
+        le.shift = sys.box.wrap(le.shift + dx);
+        m.vx = le.shear_rate * le.height;  // γ̇ held as H changes: wrapping by it keeps v_x − γ̇ y continuous
+        for (std::size_t i = 0; i < sys.particle_count(); ++i) {
+            Pose& p = sys.pose[i];
+            BodyMotion& v = sys.motion[i];
+            while (p.x.y() >= le.height) {
+                p.x.y() -= le.height;
+                p.x.x() = sys.box.wrap(p.x.x() - le.shift);
+                v.vx -= m.vx;
+                v.vy -= m.vy;
+            }
+            while (p.x.y() < 0.0) {
+                p.x.y() += le.height;
+                p.x.x() = sys.box.wrap(p.x.x() + le.shift);
+                v.vx += m.vx;
+                v.vy += m.vy;
+            }
+        }
+    }
+
     template <class Archive, class G>
     static void save_group(Archive& a, const G& g) {
         std::vector<decltype(g.rows[0].R)> R;
@@ -257,6 +355,8 @@ private:
     std::vector<double> bound_;
     ContactGroup<PairLaw> pairs_;
     ContactGroup<WallLaw> walls_;
+    ContactGroup<PairLaw> images_;         // across a Lees–Edwards boundary (body j through its image above)
+    std::vector<std::uint32_t> image_of_;  // the particle of each image in the detection
     typename ContactGroup<PairLaw>::Impulses previous_pairs_;  // the last step's impulses, for the warm start
     typename ContactGroup<WallLaw>::Impulses previous_walls_;
 };

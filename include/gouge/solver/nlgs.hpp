@@ -93,13 +93,13 @@ inline LocalProblem<D> local_problem(const ContactRow<D>& r, const BodyMotion& a
     return p;
 }
 
-/// The exact local solve of one contact at the current velocities, its
-/// impulse change pushed into the two bodies, and its share of the norms.
+/// The exact local solve of one contact at the velocities of bodies a and b
+/// (b as row r sees it), its share of the norms; stores the new impulse in r
+/// and returns its change.
 template <ContactLaw L>
-[[gnu::always_inline]] inline void update_contact(ContactRow<L::dofs>& r, std::span<BodyMotion> motion, NormSums& sums) {
+[[gnu::always_inline]] inline LocalVector<L::dofs> local_update(ContactRow<L::dofs>& r, const BodyMotion& a,
+                                                                const BodyMotion& b, NormSums& sums) {
     constexpr int D = L::dofs;
-    BodyMotion& a = motion[r.i];
-    BodyMotion& b = motion[r.j];
     const LocalProblem<D> p = local_problem(r, a, b);
     const LocalVector<D> R = L::solve(p);
     LocalVector<D> dR;
@@ -115,10 +115,20 @@ template <ContactLaw L>
         WR2 += wr * wr;    // the velocity the impulse produces
     }
     r.R = R;
-    apply_impulse(r, dR, a, b);
     sums.dU2 += dU2;
     sums.WR2 += WR2;
     sums.max_dU2 = std::max(sums.max_dU2, dU2);
+    return dR;
+}
+
+/// The exact local solve of one contact at the current velocities, its
+/// impulse change pushed into the two bodies, and its share of the norms.
+template <ContactLaw L>
+[[gnu::always_inline]] inline void update_contact(ContactRow<L::dofs>& r, std::span<BodyMotion> motion, NormSums& sums) {
+    BodyMotion& a = motion[r.i];
+    BodyMotion& b = motion[r.j];
+    const LocalVector<L::dofs> dR = local_update<L>(r, a, b, sums);
+    apply_impulse(r, dR, a, b);
 }
 
 /// One Gauss–Seidel sweep over contact rows of law L, forward or backward.
@@ -162,9 +172,10 @@ void apply_impulses(const ContactGroup<L>& g, std::span<BodyMotion> motion) {
     for (const auto& r : g.rows) detail::apply_impulse(r, r.R, motion[r.i], motion[r.j]);
 }
 
-/// NLGS over all the given groups until converged or capped.
-template <ContactLaw... L>
-NlgsResult nlgs(std::span<BodyMotion> motion, const NlgsSettings& s, ContactGroup<L>&... groups) {
+/// NLGS over all the given groups (ContactGroup, or ImageContacts of a
+/// Lees–Edwards cell) until converged or capped.
+template <class... G>
+NlgsResult nlgs(std::span<BodyMotion> motion, const NlgsSettings& s, G&... groups) {
     NlgsResult res;
     const std::size_t contacts = (groups.size() + ... + std::size_t{0});
     if (contacts == 0) {
@@ -175,7 +186,8 @@ NlgsResult nlgs(std::span<BodyMotion> motion, const NlgsSettings& s, ContactGrou
         detail::NormSums sums;
         const bool forward = (it % 2) == 0;
         if (forward) {
-            (detail::sweep(groups, motion, true, sums), ...);
+            using detail::sweep;  // other group types bring theirs (found by argument-dependent lookup)
+            (sweep(groups, motion, true, sums), ...);
         } else {  // a true backward sweep: the groups in reverse order too
             detail::sweep_backward(motion, sums, groups...);
         }
@@ -189,22 +201,27 @@ NlgsResult nlgs(std::span<BodyMotion> motion, const NlgsSettings& s, ContactGrou
     return res;
 }
 
+namespace detail {
+// Σ |R − Π_K(R − ρ Ũ)|² and Σ |R|² of a group's contacts.
+template <ContactLaw L>
+void add_natural_map_terms(std::span<const BodyMotion> motion, const ContactGroup<L>& g, double& err2, double& norm2) {
+    for (const auto& r : g.rows) {
+        const auto p = local_problem(r, motion[r.i], motion[r.j]);
+        err2 += L::natural_map_residual(p, r.R, 1.0 / r.W[0]);
+        for (double x : r.R) norm2 += x * x;
+    }
+}
+}  // namespace detail
+
 /// Natural-map error of the global problem at the current velocities and
 /// impulses (physics.md §4b): sqrt(Σ_α |R_α − Π_K(R_α − ρ_α Ũ_α)|²) / |R|,
 /// with ρ_α = 1/W_nn,α so that every term is an impulse; 0 for an exact
 /// solution of every contact's law.
-template <ContactLaw... L>
-double natural_map_error(std::span<const BodyMotion> motion, const ContactGroup<L>&... groups) {
+template <class... G>
+double natural_map_error(std::span<const BodyMotion> motion, const G&... groups) {
     double err2 = 0.0, norm2 = 0.0;
-    auto add = [&](const auto& g) {
-        using Law = typename std::remove_cvref_t<decltype(g)>::law_type;
-        for (const auto& r : g.rows) {
-            const auto p = detail::local_problem(r, motion[r.i], motion[r.j]);
-            err2 += Law::natural_map_residual(p, r.R, 1.0 / r.W[0]);
-            for (double x : r.R) norm2 += x * x;
-        }
-    };
-    (add(groups), ...);
+    using detail::add_natural_map_terms;  // other group types bring theirs (argument-dependent lookup)
+    (add_natural_map_terms(motion, groups, err2, norm2), ...);
     return norm2 > 0.0 ? std::sqrt(err2 / norm2) : std::sqrt(err2);
 }
 

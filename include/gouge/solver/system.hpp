@@ -5,10 +5,12 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include "gouge/collide/wall.hpp"
 #include "gouge/core/error.hpp"
+#include "gouge/core/lees_edwards.hpp"
 #include "gouge/core/periodic_box.hpp"
 #include "gouge/shape/concepts.hpp"
 
@@ -22,8 +24,9 @@ struct BodyMotion {
     double imx = 0.0, imy = 0.0, iI = 0.0;    ///< inverse masses (x, y) and inverse inertia
 };
 
-/// Particles of shape S and horizontal walls; body indices are particles
-/// 0..N−1 followed by the walls.
+/// Particles of shape S and horizontal walls, or particles in a Lees–Edwards
+/// cell; body indices are particles 0..N−1 followed by the walls (or by the
+/// Lees–Edwards cell's height).
 template <Shape S>
 struct System {
     PeriodicBox box;                 ///< periodicity in x
@@ -34,6 +37,7 @@ struct System {
     std::vector<HorizontalWall> wall;  ///< walls, bodies N..N+W−1
     std::vector<Vec2> wall_load;     ///< external force on each wall
     std::vector<BodyMotion> motion;  ///< all bodies: particles then walls
+    std::optional<LeesEdwards> lees_edwards;  ///< periodic in y too, with sliding images
 
     /// Number of particles N.
     [[nodiscard]] std::size_t particle_count() const { return shape.size(); }
@@ -44,9 +48,32 @@ struct System {
     /// Whether body b is a wall.
     [[nodiscard]] bool is_wall(std::uint32_t b) const { return b >= shape.size(); }
 
+    /// The minimum image of a separation vector (periodic in x, and in y with
+    /// the Lees–Edwards shift when the cell has one).
+    [[nodiscard]] Vec2 minimum_image(const Vec2& d) const {
+        return lees_edwards ? lees_edwards->minimum_image(d, box.width) : box.minimum_image(d);
+    }
+
+    /// Makes the cell periodic in y with period `height` and sliding images
+    /// (core/lees_edwards.hpp) at the shear rate `shear_rate`: the height is a
+    /// body of mass `mass_y` in y (infinite: a fixed height) loaded by `load`.
+    /// After the particles.
+    void add_lees_edwards(double height, double shear_rate, double mass_y, double load) {
+        require(wall.empty() && !lees_edwards, "System: a Lees–Edwards cell has no walls and one height");
+        require(height > 0.0 && mass_y > 0.0, "System: the Lees–Edwards height and its mass must be positive");
+        LeesEdwards le;
+        le.height = height;
+        le.load = load;
+        le.shear_rate = shear_rate;
+        le.body = static_cast<std::uint32_t>(motion.size());
+        lees_edwards = le;
+        motion.push_back(BodyMotion{shear_rate * height, 0.0, 0.0, 0.0, 1.0 / mass_y, 0.0});
+    }
+
     /// Adds a particle of density rho (before or after walls: walls keep their order).
     void add_particle(const S& s, const Pose& p, double rho = 1.0, Vec2 v = {0.0, 0.0}, double w = 0.0) {
         require(rho > 0.0 && std::isfinite(rho), "System: the density must be positive");
+        require(!lees_edwards, "System: particles come before the Lees–Edwards height");
         const double m = rho * s.area();
         require(m > 0.0, "System: a particle must have a positive area");
         BodyMotion bm{v.x(), v.y(), w, 1.0 / m, 1.0 / m, 1.0 / (m * s.inertia_per_mass())};

@@ -1,0 +1,165 @@
+// The Lees–Edwards cell: a pair across the sliding boundary behaves as the
+// same pair inside the cell, the x-momentum in the sheared frame is
+// conserved, and a sheared cell holds sigma_yy at sigma_n with a linear mean
+// velocity profile.
+#include <catch2/catch.hpp>
+#include <limits>
+#include <random>
+
+#include "gouge/analysis/height_profiles.hpp"
+#include "gouge/analysis/steady_state.hpp"
+#include "gouge/scene/packing.hpp"
+#include "gouge/scene/shear_cell.hpp"
+
+using namespace gouge;
+
+namespace {
+constexpr double infinite = std::numeric_limits<double>::infinity();
+
+StepSettings step_settings(double dt) {
+    StepSettings st;
+    st.dt = dt;
+    st.alert = 0.05;
+    st.overlap_correction = 0.05;
+    st.nlgs.tolerance = 1e-12;
+    st.nlgs.max_iterations = 10000;
+    return st;
+}
+}  // namespace
+
+TEST_CASE("Lees-Edwards: a pair across the sliding boundary equals the same pair inside the cell", "[scene][lees-edwards]") {
+    const double L = 10.0, H = 10.0, rate = 0.1, shift = 3.0;
+    // across: disk 0 near the top, disk 1 near the bottom, its image above at (2.1 + 3, 10.35)
+    System<Disk> across;
+    across.box = PeriodicBox{L};
+    across.add_particle(Disk{0.38}, Pose{Vec2{5.0, 9.6}, 0.2}, 1.0, Vec2{0.2, -0.1}, 0.3);
+    across.add_particle(Disk{0.38}, Pose{Vec2{2.1, 0.35}, 0.1}, 1.0, Vec2{-0.3, -0.4}, -0.2);
+    across.add_lees_edwards(H, rate, infinite, 0.0);  // a fixed height
+    across.lees_edwards->shift = shift;
+    // inside: the same two disks, disk 1 where the image is, with the image's velocity
+    const double V = rate * H;
+    System<Disk> inside;
+    inside.box = PeriodicBox{L};
+    inside.add_particle(Disk{0.38}, Pose{Vec2{5.0, 9.6}, 0.2}, 1.0, Vec2{0.2, -0.1}, 0.3);
+    inside.add_particle(Disk{0.38}, Pose{Vec2{5.1, 10.35}, 0.1}, 1.0, Vec2{-0.3 + V, -0.4}, -0.2);
+    MoreauJean<Disk, RollingFriction, RoughWall> a(RollingFriction(0.4, 0.1), RoughWall{}, step_settings(0.01));
+    MoreauJean<Disk, RollingFriction, RoughWall> b(RollingFriction(0.4, 0.1), RoughWall{}, step_settings(0.01));
+    for (int k = 0; k < 3; ++k) {
+        a.step(across);
+        b.step(inside);
+        REQUIRE(a.pair_contacts().size() == 1);
+        REQUIRE(a.image_contacts().size() == 1);
+        REQUIRE(b.pair_contacts().size() == 1);
+        const auto &ra = a.pair_contacts().rows[0], &rb = b.pair_contacts().rows[0];
+        CHECK(ra.nx == Approx(rb.nx).margin(1e-12));
+        CHECK(ra.ny == Approx(rb.ny).margin(1e-12));
+        CHECK(a.pair_contacts().gap[0] == Approx(b.pair_contacts().gap[0]).margin(1e-12));
+        for (int q = 0; q < 3; ++q) CHECK(ra.R[q] == Approx(rb.R[q]).margin(1e-12));
+        if (k == 0) CHECK(ra.R[0] > 0.0);  // they collide, then separate
+        const auto &m0 = across.motion[0], &m1 = across.motion[1];
+        CHECK(m0.vx == Approx(inside.motion[0].vx).margin(1e-12));
+        CHECK(m0.vy == Approx(inside.motion[0].vy).margin(1e-12));
+        CHECK(m0.w == Approx(inside.motion[0].w).margin(1e-12));
+        CHECK(m1.vx + V == Approx(inside.motion[1].vx).margin(1e-12));
+        CHECK(m1.vy == Approx(inside.motion[1].vy).margin(1e-12));
+        CHECK(m1.w == Approx(inside.motion[1].w).margin(1e-12));
+        // the positions stay images of each other
+        const Vec2 image = across.pose[1].x + Vec2{across.lees_edwards->shift, H};
+        CHECK(across.box.minimum_image(image - inside.pose[1].x).norm() < 1e-12);
+    }
+}
+
+TEST_CASE("Lees-Edwards: the x-momentum in the sheared frame is conserved through contacts and wraps", "[scene][lees-edwards]") {
+    // a dense random gas of disks sheared at a fixed height: sum m (v_x - rate y) and sum m v_y
+    // change only by round-off, though particles cross the sliding boundary
+    std::mt19937_64 rng(4);
+    std::uniform_real_distribution<double> size(0.7, 1.3), u(-1.0, 1.0);
+    std::vector<double> d(150);
+    for (double& x : d) x = size(rng);
+    double H = 0.0;
+    const double L = 12.0, rate = 0.05;
+    const auto centre = random_placement(d, L, 0.55, rng, H);
+    System<Disk> sys;
+    sys.box = PeriodicBox{L};
+    for (std::size_t k = 0; k < d.size(); ++k)
+        sys.add_particle(Disk::from_diameter(d[k]), Pose{centre[k], 0.0}, 1.0,
+                         Vec2{rate * (centre[k].y() - 0.5 * H) + 0.05 * u(rng), 0.05 * u(rng)}, 0.1 * u(rng));
+    double py0 = 0.0;
+    for (std::size_t i = 0; i < sys.particle_count(); ++i) py0 += sys.mass[i] * sys.motion[i].vy;
+    for (std::size_t i = 0; i < sys.particle_count(); ++i) sys.motion[i].vy -= py0 / (sys.mass[i] * 150.0);
+    sys.add_lees_edwards(H, rate, infinite, 0.0);
+    auto momenta = [&](double& px, double& py, double& scale) {
+        px = py = scale = 0.0;
+        for (std::size_t i = 0; i < sys.particle_count(); ++i) {
+            px += sys.mass[i] * (sys.motion[i].vx - rate * sys.pose[i].x.y());
+            py += sys.mass[i] * sys.motion[i].vy;
+            scale += sys.mass[i] * (std::abs(sys.motion[i].vx) + rate * H);
+        }
+    };
+    StepSettings st = step_settings(0.5);
+    st.nlgs.tolerance = 1e-6;
+    MoreauJean<Disk, Coulomb, RoughWall> stepper(Coulomb(0.4), RoughWall{}, st);
+    double px0 = 0.0, py = 0.0, scale = 0.0;
+    momenta(px0, py, scale);
+    std::size_t crossings = 0, image_contacts = 0;
+    for (int k = 0; k < 400; ++k) {
+        std::vector<double> y_before(sys.particle_count());
+        for (std::size_t i = 0; i < y_before.size(); ++i) y_before[i] = sys.pose[i].x.y();
+        stepper.step(sys);
+        for (std::size_t i = 0; i < y_before.size(); ++i) crossings += std::abs(sys.pose[i].x.y() - y_before[i]) > 0.5 * H;
+        image_contacts += stepper.image_contacts().size();
+        double px = 0.0;
+        momenta(px, py, scale);
+        REQUIRE(px == Approx(px0).margin(1e-12 * scale));
+        REQUIRE(std::abs(py) < 1e-12 * scale);
+    }
+    CHECK(crossings > 10);
+    CHECK(image_contacts > 100);
+}
+
+TEST_CASE("Lees-Edwards cell: sigma_yy held at sigma_n, sigma_xy = the traction across y = H, a linear profile", "[scene][lees-edwards]") {
+    ShearCellSettings s;
+    s.particles = 200;
+    s.strain = 1.0;
+    s.seed = 2;
+    s.lees_edwards = true;
+    ShearCell<Disk, Coulomb> cell(s, Coulomb(0.4));
+    cell.compact();
+    REQUIRE(cell.compacted());
+    cell.start_shear();
+    HeightProfiles profiles(6);  // classes of about 2.5 d
+    std::vector<double> g, syy, sxy, traction;
+    while (cell.strain() < s.strain) {
+        const auto c = cell.step();
+        if (c.strain < 0.2) continue;
+        g.push_back(c.strain);
+        syy.push_back(c.stress.yy);
+        sxy.push_back(c.stress.xy);
+        traction.push_back(c.wall_sxy);
+        profiles.add(cell.system(), 0.0, cell.thickness(), cell.width(), cell.shear_rate() * cell.thickness(),
+                     cell.shear_rate(), true);
+    }
+    const auto m_syy = statistics_from(g, syy, 0.0), m_sxy = statistics_from(g, sxy, 0.0);
+    const auto m_tr = statistics_from(g, traction, 0.0);
+    INFO("sigma_yy " << m_syy.mean << " +- " << m_syy.sem << ", sigma_xy " << m_sxy.mean << ", traction " << m_tr.mean);
+    CHECK(std::abs(m_syy.mean - s.pressure) < 3.0 * m_syy.sem + 0.01);
+    CHECK(m_sxy.mean == Approx(m_tr.mean).epsilon(0.02));
+    CHECK(m_sxy.mean / m_syy.mean < -0.15);  // a frictional packing resists shear
+    // the mean velocity profile: linear, v_x / V = xi - 1/2. At 200 particles over a strain of 0.8
+    // the wandering of the local shear rate leaves R^2 = 0.985 (docs/accuracy.md: >= 0.99 at 1000)
+    const auto rows = profiles.rows();
+    double sx = 0, sy = 0, sxx = 0, sxy2 = 0, syy2 = 0;
+    for (const auto& r : rows) sx += r.xi, sy += r.vx_over_v, sxx += r.xi * r.xi, sxy2 += r.xi * r.vx_over_v;
+    const double n = static_cast<double>(rows.size());
+    const double slope = (sxy2 - sx * sy / n) / (sxx - sx * sx / n), icpt = (sy - slope * sx) / n;
+    double ss_res = 0.0, ss_tot = 0.0;
+    for (const auto& r : rows) {
+        ss_res += std::pow(r.vx_over_v - (icpt + slope * r.xi), 2);
+        ss_tot += std::pow(r.vx_over_v - sy / n, 2);
+        syy2 += r.solid_fraction;
+    }
+    INFO("slope " << slope << " R2 " << 1.0 - ss_res / ss_tot);
+    CHECK(1.0 - ss_res / ss_tot >= 0.97);
+    CHECK(slope == Approx(1.0).epsilon(0.15));
+    CHECK(syy2 / n == Approx(cell.solid_fraction()).epsilon(0.01));  // the images' parts fill the end classes
+}
