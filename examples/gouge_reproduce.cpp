@@ -57,6 +57,7 @@ struct Options {
     std::string shear_exe;
     std::string shear_args;
     double overlap_correction = 0.05;
+    std::string cell = "walls";
     bool list = false, collect_only = false, quiet = false, resume = false;
 };
 
@@ -129,6 +130,7 @@ std::vector<std::string> command_of(const Options& o, const Case& c) {
         a.insert(a.end(), {"--shape", "polygon", "--sides", std::to_string(c.sides)});
     }
     a.insert(a.end(), {"--overlap-correction", fmt::format("{}", o.overlap_correction)});
+    if (o.cell != "walls") a.insert(a.end(), {"--cell", o.cell});
     if (o.threads > 1) a.insert(a.end(), {"--threads", std::to_string(o.threads)});
     for (auto& w : split_words(o.shear_args)) a.push_back(w);
     return a;
@@ -193,15 +195,19 @@ pid_t start(const Options& o, const Case& c) {
     return pid;
 }
 
-/// Pooled statistics of one quantity over the seeds of a point.
+/// Pooled statistics of one quantity over the seeds of a point: the mean of
+/// the seeds' means, and its standard error from the spread of the seeds'
+/// means (independent runs); with one seed, that run's own block-averaged
+/// standard error.
 struct Pooled {
-    double sum = 0.0, sum_sq = 0.0, sum_var = 0.0;
+    double sum = 0.0, sum_sq = 0.0, sum_var = 0.0, run_sem = NAN;
     int n = 0;
-    void add(double mean, double std) {
+    void add(double mean, double std, double sem) {
         if (!std::isfinite(mean)) return;
         sum += mean;
         sum_sq += mean * mean;
         sum_var += std::isfinite(std) ? std * std : 0.0;
+        run_sem = sem;
         ++n;
     }
     [[nodiscard]] double mean() const { return n ? sum / n : NAN; }
@@ -210,6 +216,13 @@ struct Pooled {
         if (!n) return NAN;
         const double m = mean();
         return std::sqrt(std::max(0.0, sum_var / n + sum_sq / n - m * m));
+    }
+    /// Standard error of mean(): across seeds (n ≥ 2), else the single run's.
+    [[nodiscard]] double sem() const {
+        if (n < 2) return n ? run_sem : NAN;
+        const double m = mean();
+        const double var = std::max(0.0, (sum_sq - n * m * m) / (n - 1));
+        return std::sqrt(var / n);
     }
 };
 
@@ -227,6 +240,22 @@ const std::vector<std::pair<std::string, std::vector<std::string>>> quantities =
     {"a_c_fit", {"anisotropy", "from_histograms", "a_c"}},
     {"a_n_fit", {"anisotropy", "from_histograms", "a_n"}},
     {"a_t_fit", {"anisotropy", "from_histograms", "a_t"}},
+    {"a_c_exact", {"anisotropy", "exact", "a_c"}},
+    {"a_n_exact", {"anisotropy", "exact", "a_n"}},
+    {"a_t_exact", {"anisotropy", "exact", "a_t"}},
+    {"bulk_q_over_p", {"bulk", "q_over_p"}},
+    {"bulk_solid_fraction", {"bulk", "solid_fraction"}},
+    {"bulk_coordination", {"bulk", "coordination"}},
+    {"bulk_coordination_backbone", {"bulk", "coordination_backbone"}},
+    {"bulk_floating_fraction", {"bulk", "floating_fraction"}},
+    {"bulk_a_c", {"bulk", "anisotropy", "a_c"}},
+    {"bulk_a_n", {"bulk", "anisotropy", "a_n"}},
+    {"bulk_a_t", {"bulk", "anisotropy", "a_t"}},
+    {"bulk_harmonic_q_over_p", {"bulk", "anisotropy", "harmonic_q_over_p"}},
+    {"bulk_alpha", {"bulk", "pdf", "alpha"}},
+    {"bulk_beta", {"bulk", "pdf", "beta"}},
+    {"bulk_asymmetry", {"bulk", "asymmetry"}},
+    {"asymmetry_of_mean_stress", {"asymmetry_of_mean_stress"}},
     {"alpha", {"pdf", "alpha"}},
     {"beta", {"pdf", "beta"}},
     {"inertial_number", {"inertial_number"}},
@@ -236,16 +265,20 @@ const std::vector<std::pair<std::string, std::vector<std::string>>> quantities =
     {"iterations_per_step", {"iterations_per_step"}},
 };
 
-std::pair<double, double> value_of(const nlohmann::json& j, const std::vector<std::string>& path) {
+/// Mean, standard deviation and standard error of a summary entry (a number: mean only).
+struct Entry {
+    double mean = NAN, std = NAN, sem = NAN;
+};
+Entry value_of(const nlohmann::json& j, const std::vector<std::string>& path) {
     const nlohmann::json* p = &j;
     for (const auto& k : path) {
-        if (!p->is_object() || !p->contains(k)) return {NAN, NAN};
+        if (!p->is_object() || !p->contains(k)) return {};
         p = &(*p)[k];
     }
-    if (p->is_number()) return {p->get<double>(), NAN};
-    if (p->is_object() && (*p)["mean"].is_number())
-        return {(*p)["mean"].get<double>(), (*p)["std"].is_number() ? (*p)["std"].get<double>() : NAN};
-    return {NAN, NAN};
+    if (p->is_number()) return {p->get<double>(), NAN, NAN};
+    auto number = [&](const char* k) { return p->contains(k) && (*p)[k].is_number() ? (*p)[k].get<double>() : NAN; };
+    if (p->is_object()) return {number("mean"), number("std"), number("sem")};
+    return {};
 }
 
 /// Writes results.csv and points.csv from the completed cases; returns how many were found.
@@ -256,6 +289,7 @@ std::size_t collect(const Options& o, const std::vector<Case>& cases) {
     for (const auto& q : quantities) {
         head.push_back(q.first);
         head.push_back(q.first + "_std");
+        head.push_back(q.first + "_sem");
     }
     std::vector<std::string> rows;
     struct Point {
@@ -279,10 +313,11 @@ std::size_t collect(const Options& o, const std::vector<Case>& cases) {
         pt.c = c;
         ++pt.runs;
         for (const auto& q : quantities) {
-            const auto [m, s] = value_of(j, q.second);
-            r += fmt::format(",{:.10g},{:.10g}", m, s);
+            const auto e = value_of(j, q.second);
+            r += fmt::format(",{:.10g},{:.10g},{:.10g}", e.mean, e.std, e.sem);
             // α and β have no time series: their spread is the seeds'
-            pt.q[q.first].add(m, (q.first == "alpha" || q.first == "beta") ? 0.0 : s);
+            const bool pdf = q.first.find("alpha") != std::string::npos || q.first.find("beta") != std::string::npos;
+            pt.q[q.first].add(e.mean, pdf ? 0.0 : e.std, e.sem);
         }
         rows.push_back(r);
     }
@@ -299,6 +334,7 @@ std::size_t collect(const Options& o, const std::vector<Case>& cases) {
     for (const auto& q : quantities) {
         phead.push_back(q.first);
         phead.push_back(q.first + "_std");
+        phead.push_back(q.first + "_sem");
     }
     text.clear();
     for (std::size_t k = 0; k < phead.size(); ++k) {
@@ -311,7 +347,7 @@ std::size_t collect(const Options& o, const std::vector<Case>& cases) {
                             pt.c.sides ? 1.0 / pt.c.sides : 0.0, pt.runs);
         for (const auto& q : quantities) {
             const auto& p = pt.q.at(q.first);
-            text += fmt::format(",{:.10g},{:.10g}", p.mean(), p.std());
+            text += fmt::format(",{:.10g},{:.10g},{:.10g}", p.mean(), p.std(), p.sem());
         }
         text += "\n";
     }
@@ -375,8 +411,8 @@ int run_all(const Options& o, const std::vector<Case>& cases) {
         const double eta = left * (busy_seconds / finished) / jobs;
         if (rc == 0 && j.is_object()) {
             fmt::print("[{}/{}] {} in {}: q/p {:.3f}, nu {:.4f}; elapsed {}, about {} left\n", finished, todo.size(),
-                       c.name, duration(seconds), value_of(j, {"q_over_p"}).first,
-                       value_of(j, {"solid_fraction"}).first, duration(elapsed), duration(eta));
+                       c.name, duration(seconds), value_of(j, {"q_over_p"}).mean,
+                       value_of(j, {"solid_fraction"}).mean, duration(elapsed), duration(eta));
         } else if (stop_requested && rc == 130) {
             fmt::print("[{}/{}] {} interrupted after {}; its partial results stay in {}/cases/{}\n", finished,
                        todo.size(), c.name, duration(seconds), o.out, c.name);
@@ -419,6 +455,8 @@ int main(int argc, char** argv) {
         .option("overlap-correction", o.overlap_correction,
                 "beta of every run's gap term beta g/h for overlaps (0: max(g,0)/h, overlaps drift to 10-25 % of d "
                 "for squares and triangles over a strain of 2)", 0.0, 1.0)
+        .option("cell", o.cell, "the cell of every run: the study's rough walls, or wall-free Lees-Edwards",
+                {"walls", "lees-edwards"})
         .option("shear-args", o.shear_args, "further gouge-shear options for every run, e.g. '--tol 1e-4'")
         .flag("list", o.list, "print one gouge-shear command per run (for GNU parallel or a job array) and stop")
         .flag("resume", o.resume, "continue an interrupted reproduction (what it does anyway: done runs are skipped, "

@@ -298,8 +298,8 @@ int run(const Options& o, Law law) {
         if (c.strain >= 0.5 * s.strain) {
             pdf.add(forces);
             bulk_pdf.add(b.forces);
-            profiles.add(sys, y0, y1 - y0, cell.width(), cell.shear_rate() * (y1 - y0), cell.shear_rate(),
-                         cell.lees_edwards());
+            const double V = cell.top_velocity();  // the velocity across the cell, and its mean shear rate V/H
+            profiles.add(sys, y0, y1 - y0, cell.width(), V, V / (y1 - y0), cell.lees_edwards());
         }
         csv.row({double(st.step), c.strain, c.time, c.inv.q_over_p, c.inv.p, c.inv.q, c.solid_fraction, c.stress.xx,
                  c.stress.xy, c.stress.yx, c.stress.yy, c.inv.angle, c.inv.asymmetry, c.wall_syy, c.wall_sxy,
@@ -460,6 +460,20 @@ int run(const Options& o, Law law) {
                     {{"a_c", stat("b_ac_fit")}, {"a_n", stat("b_an_fit")}, {"a_t", stat("b_at_fit")},
                      {"harmonic_q_over_p", stat("b_harm_fit")}}}}},
                  {"pdf", pdf_json(bulk_pdf)}};
+    {  // the shear rate inside the window, from the velocity profile: its slope over the window's classes
+        const auto rows = profiles.rows();
+        const double H = profiles.mean_height(), m = cell.lees_edwards() ? 0.0 : o.bulk_margin;
+        double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+        for (const auto& r : rows)
+            if (std::isfinite(r.vx_over_v) && r.xi * H >= m && r.xi * H <= H - m)
+                n += 1, sx += r.xi, sy += r.vx_over_v, sxx += r.xi * r.xi, sxy += r.xi * r.vx_over_v;
+        const double slope = n >= 2 ? (sxy - sx * sy / n) / (sxx - sx * sx / n) : NAN;
+        j["bulk"]["shear_rate_over_mean"] = finite_or_null(slope);
+        const double p_bulk = 0.5 * (gouge::statistics_from(series["strain"], series["b_sxx"], from).mean +
+                                     gouge::statistics_from(series["strain"], series["b_syy"], from).mean);
+        j["bulk"]["inertial_number"] = finite_or_null(slope * cell.top_velocity() / H * cell.mean_diameter() *
+                                                      std::sqrt(s.density / p_bulk));
+    }
     if (vtk) j["vtk_snapshots"] = vtk->frames();
     j["pressure"] = s.pressure;
     j["strain"] = cell.strain();

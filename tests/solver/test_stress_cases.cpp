@@ -144,16 +144,30 @@ TEST_CASE("A jammed packing sheared fast: the run either converges or the guard 
     g.max_overlap = 0.02;
     g.max_unconverged_steps = 5;
     std::string what;
+    double worst_overlap = 0.0;
+    int streak = 0, worst_streak = 0;
+    auto watch = [&](const CellSample& c, const auto&) {
+        worst_overlap = std::max(worst_overlap, c.report.max_overlap);
+        streak = c.report.solve.converged ? 0 : streak + 1;
+        worst_streak = std::max(worst_streak, streak);
+    };
     try {
-        cell.shear_to(s.strain, [] { return true; }, RunGuard(g));
+        cell.shear_to(s.strain, [] { return true; }, watch, RunGuard(g));
     } catch (const Error& e) {
         what = e.what();
     }
-    INFO(what);
-    // at this rate and cap the solver cannot keep up: the guard must have said so, naming the step
-    REQUIRE_FALSE(what.empty());
-    CHECK(what.rfind("step ", 0) == 0);
-    CHECK((what.find("beyond the bound") != std::string::npos || what.find("iteration cap") != std::string::npos));
+    INFO(what << " (worst overlap " << worst_overlap << ", longest unconverged streak " << worst_streak << ")");
+    if (what.empty()) {  // it ran through: then it stayed within both bounds
+        CHECK(worst_overlap <= g.max_overlap);
+        CHECK(worst_streak < g.max_unconverged_steps);
+    } else {  // the guard stopped it: naming the step, and a bound that was in fact crossed
+        CHECK(what.rfind("step ", 0) == 0);
+        const bool overlap = what.find("beyond the bound") != std::string::npos;
+        const bool cap = what.find("iteration cap") != std::string::npos;
+        CHECK((overlap || cap));
+        if (overlap) CHECK(worst_overlap > g.max_overlap);
+        if (cap) CHECK(worst_streak >= g.max_unconverged_steps);
+    }
 }
 
 TEST_CASE("Parallel NLGS: strips partition the contacts; 2 threads converge like 1 and repeat exactly", "[solver][parallel]") {
@@ -235,6 +249,6 @@ TEST_CASE("Parallel NLGS: strips partition the contacts; 2 threads converge like
     CHECK(c2 >= c1 - 0.05);
     CHECK(i2 < 1.5 * i1);  // Gauss-Seidel's convergence kept
     CHECK(e2 < 10 * e1);
-    CHECK(h2 == h3);      // the same thread count repeats bit for bit
-    CHECK(h1 != h2);      // (the partition changes the sweep order)
+    CHECK(h2 == h3);      // the same thread count repeats bit for bit (1 and 2 threads may differ:
+                          // the partition changes the sweep order)
 }

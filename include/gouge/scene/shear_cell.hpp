@@ -334,8 +334,10 @@ public:
     [[nodiscard]] double width() const { return width_; }
     /// The time step h.
     [[nodiscard]] double dt() const { return dt_; }
-    /// γ̇ imposed.
+    /// γ̇ imposed (the target; in the wall cell the wall keeps V = γ̇ H₀ as H dilates).
     [[nodiscard]] double shear_rate() const { return shear_rate_; }
+    /// The x velocity V of the top wall (or of the Lees–Edwards images above).
+    [[nodiscard]] double top_velocity() const { return sys_.motion[top_body()].vx; }
     /// Number mean of the diameters' distribution.
     [[nodiscard]] double mean_diameter() const { return mean_diameter_; }
     /// The top wall's mass M.
