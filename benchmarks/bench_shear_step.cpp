@@ -2,6 +2,7 @@
 // of --warmup-strain, then --steps steps are timed. One contact update = one
 // local solve with its velocity exchange. Prints one CSV row per case.
 // Usage: gouge-bench-shear-step [--particles N] [--mu-r X] [--shape disk|polygon --sides 3|4|6|8] [--steps K]
+//        [--lees-edwards] [--threads T]
 //        [--warmup-strain G] [--commit C] [--machine M] [--header]
 #include <chrono>
 #include <iostream>
@@ -15,6 +16,7 @@ namespace {
 
 int compaction_steps = 20000;  // cap on the (untimed) preparation
 int threads = 1;               // NLGS threads of the timed steps
+bool lees_edwards = false;     // the wall-free Lees-Edwards cell instead of the walls
 
 template <class S, class Law>
 void run(const std::string& shape, std::size_t n, double mu_r, Law law, int steps, double warmup,
@@ -23,6 +25,7 @@ void run(const std::string& shape, std::size_t n, double mu_r, Law law, int step
     s.particles = n;
     s.compaction_max_steps = compaction_steps;
     s.threads = threads;
+    s.lees_edwards = lees_edwards;
     s.compaction_tolerance = 1e-3;  // the preparation is not timed: a looser solve is enough
     gouge::ShearCell<S, Law> cell(s, law);
     cell.compact();
@@ -46,10 +49,10 @@ void run(const std::string& shape, std::size_t n, double mu_r, Law law, int step
     }
     const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double step_time = detect + build + solve + integrate;
-    fmt::print("{},{},{},{},{},{},{:.4f},{:.3f},{:.1f},{:.1f},{:.1f},{:.4g},{:.4f},{:.4f},{:.4f},{:.3f},{}\n", commit, machine,
+    fmt::print("{},{},{},{},{},{},{:.4f},{:.3f},{:.1f},{:.1f},{:.1f},{:.4g},{:.4f},{:.4f},{:.4f},{:.3f},{},{}\n", commit, machine,
                shape, n, mu_r, steps, total, steps / total, contacts / steps, side_side / steps, iters / steps,
                double(updates) / step_time, detect / step_time, build / step_time, solve / step_time,
-               double(converged) / steps, threads);
+               double(converged) / steps, threads, lees_edwards ? "lees-edwards" : "walls");
     std::fflush(stdout);
 }
 
@@ -69,6 +72,7 @@ int main(int argc, char** argv) {
         .option("steps", steps, "timed steps", 1, 100000000)
         .option("warmup-strain", warmup, "strain sheared before timing", 0.0, 10.0)
         .option("threads", threads, "NLGS threads", 1, 256)
+        .flag("lees-edwards", lees_edwards, "the wall-free Lees-Edwards cell (default: the walls)")
         .option("compaction-steps", compaction_steps, "cap on the compaction steps of the preparation", 1, 1000000);
     gouge::bench::add_provenance(cli, where);
     if (const auto status = gouge::bench::parse_or_exit(cli, argc, argv, "gouge-bench-shear-step")) return *status;
@@ -77,7 +81,7 @@ int main(int argc, char** argv) {
     if (where.header)
         fmt::print("commit,machine,shape,particles,mu_r,steps,seconds,steps_per_second,contacts,side_side_pairs,"
                    "iterations_per_step,contact_updates_per_second,detect_fraction,build_fraction,solve_fraction,"
-                   "converged_fraction,threads\n");
+                   "converged_fraction,threads,cell\n");
     const auto N = static_cast<std::size_t>(n);
     const gouge::Coulomb coulomb(0.4);
     if (shape == "polygon") {
