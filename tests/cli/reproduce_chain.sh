@@ -16,6 +16,20 @@ echo "$again" | grep -q "3 runs (3 already done, skipped)" || { echo "FAIL: a se
 n=$("$bin/gouge-reproduce" "${common[@]}" --list | grep -c "gouge-shear --particles 80")
 [ "$n" -eq 3 ] || { echo "FAIL: --list printed $n commands, expected 3"; exit 1; }
 "$bin/gouge-reproduce" "${common[@]}" --collect | grep -q "collected 3 of 3 runs"
+# the Lees-Edwards cell through gouge-reproduce, two seeds pooled: the standard error across seeds
+"$bin/gouge-reproduce" --out "$out/le" --particles 60 --strain 0.02 --seeds 2 --mu-r 0 --sides '' --jobs 2 \
+  --cell lees-edwards | grep -q "collected 2 of 2 runs"
+"$py" - "$out/le" <<'PY'
+import csv, json, math, os, statistics, sys
+out = sys.argv[1]
+runs = list(csv.DictReader(open(os.path.join(out, "results.csv"))))
+point = list(csv.DictReader(open(os.path.join(out, "points.csv"))))[0]
+for r in runs:
+    assert json.load(open(os.path.join(out, "cases", r["case"], "summary.json")))["cell"] == "lees-edwards"
+means = [float(r["bulk_q_over_p"]) for r in runs]
+assert abs(float(point["bulk_q_over_p"]) - statistics.mean(means)) < 1e-9
+assert abs(float(point["bulk_q_over_p_sem"]) - statistics.stdev(means) / math.sqrt(2)) < 1e-9, point
+PY
 mkdir -p "$out/rolling"
 "$bin/gouge-rolling-work" --shape polygon --sides 5 --steps 2000 --csv "$out/rolling/pentagon.csv" >/dev/null
 "$py" "$root/scripts/plot" "$out"

@@ -19,13 +19,14 @@ diff = [k for k in ja if k not in timing and ja[k] != jb.get(k)]
 assert not diff, f"{name}: summaries differ in {diff}"
 assert ja["state_hash"] == jb["state_hash"], (ja["state_hash"], jb["state_hash"])
 assert jb["resumed"] is True and ja["status"] == jb["status"] == "completed"
-for f in ("timeseries.csv", "pdf.csv"):
+for f in ("timeseries.csv", "pdf.csv", "profiles.csv"):
     assert open(a + "/" + f).read() == open(b + "/" + f).read(), f"{name}: {f} differs"
 print(f"ok   {name}: state {ja['state_hash']} after {ja['steps']} steps, identical summaries and time series")
 PY
 }
 for args in "--particles 80 --strain 0.04" "--particles 80 --strain 0.04 --mu-r 0.1" \
-            "--particles 60 --strain 0.03 --shape polygon --sides 6"; do
+            "--particles 60 --strain 0.03 --shape polygon --sides 6" \
+            "--particles 80 --strain 0.04 --mu-r 0.1 --cell lees-edwards"; do
   # shellcheck disable=SC2086
   "$exe" $args --quiet --checkpoint-every 40 --out "$work/a" >/dev/null || { echo "FAIL: $args"; fail=1; }
   # shellcheck disable=SC2086
