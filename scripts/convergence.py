@@ -5,7 +5,7 @@
 Usage: scripts/convergence.py --exe GOUGE_SHEAR --out DIR [--jobs 1]
                               [--particles 1000] [--strain 1.5]
                               [--materials disk0,disk01,octagon,square]
-                              [--cell lees-edwards] [--plot-only]
+                              [--cell lees-edwards] [--only I,J,...] [--plot-only]
 
 For each material, one parameter is varied at a time about the defaults
 (strain per step 2e-4, theta 0.5, overlap correction beta 0.05, tolerance
@@ -116,6 +116,7 @@ def main():
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--cell", default="lees-edwards", choices=["walls", "lees-edwards"])
     ap.add_argument("--materials", default="disk0")
+    ap.add_argument("--only", default="", help="run only these grid indices, in this order")
     ap.add_argument("--plot-only", action="store_true")
     args = ap.parse_args()
     materials = args.materials.split(",")
@@ -124,7 +125,9 @@ def main():
             sys.exit(f"convergence.py: error: unknown material '{m}' (known: {', '.join(MATERIALS)})")
     os.makedirs(os.path.join(args.out, "runs"), exist_ok=True)
     if not args.plot_only:
-        todo = [(m, r) for m in materials for r in grid()]
+        g = grid()
+        picked = [g[int(k)] for k in args.only.split(",")] if args.only else g
+        todo = [(m, r) for m in materials for r in picked]
         with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
             for k, (name, what) in enumerate(pool.map(lambda mr: run_one(args, *mr), todo)):
                 print(f"[{k + 1}/{len(todo)}] {name}: {what}", flush=True)

@@ -24,8 +24,13 @@ import statistics
 import subprocess
 import sys
 
-# The test's cell: 300 Coulomb disks in the Lees-Edwards cell, a strain of 1.
-ARGS = ["--particles", "300", "--cell", "lees-edwards", "--strain", "1.0", "--quiet"]
+# The test's cell: 1000 Coulomb disks in the Lees-Edwards cell sheared to 2
+# with a coarse step and tolerance, to keep the test under a minute. The bands
+# hold for these settings (docs/accuracy.md says how far they are from the
+# converged values). 300 disks to a strain of 1 left a spread over seeds of
+# 0.022 in q/p, too wide to catch a 15 % error.
+ARGS = ["--particles", "1000", "--cell", "lees-edwards", "--strain", "2.0", "--strain-per-step", "4e-4",
+        "--tol", "1e-3", "--quiet"]
 
 
 def run(exe, out, seed):

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# End-to-end physics regression: a fixed-seed Lees-Edwards cell of 300
-# Coulomb disks must give a bulk q/p and solid fraction inside the bands of
+# End-to-end physics regression: a fixed-seed Lees-Edwards cell of 1000
+# Coulomb disks (the arguments are in the bands file) must give a bulk q/p and solid fraction inside the bands of
 # tests/data/physics_bands.json, derived from eight seeds by
 # scripts/record_bands.py (centre +- 3 sd of the seeds' means, checked to
 # exclude a 15 % error of q/p and 0.01 of the solid fraction).

@@ -112,20 +112,12 @@ public:
         if (le) add_images_above(sys, *le, n);
         grid_.build(centre_, bound_, sys.box, settings_.alert);
         grid_.for_each_pair([&](std::uint32_t i, std::uint32_t j, const Vec2& d) {
-            if (j >= n) {  // j is an image above the cell: a contact across the sliding boundary
-                if (i < n) add_image_contacts(sys, i, image_of_[j - n], d, h, beta);
-                return;
+            if (j < n) {
+                side_side += add_pair_contacts(pairs_, sys, i, j, d, h, beta) == 2;
+            } else if (i < n) {  // j is an image above the cell: a contact across the sliding boundary
+                side_side += add_pair_contacts(images_, sys, i, image_of_[j - n], d, h, beta,
+                                               &sys.motion[le->body]) == 2;
             }
-            FramePair fp;
-            const Pose image_j{predicted_[i].x - d, predicted_[j].theta};
-            collide(sys.shape[i], predicted_[i], sys.shape[j], image_j, settings_.alert, fp);
-            for (int k = 0; k < fp.count; ++k) {
-                ContactFrame f = fp.frame[k];
-                f.i = i;
-                f.j = j;
-                pairs_.add(f, pair_law_, sys.motion, h, beta);
-            }
-            side_side += fp.count == 2;
         });
         for (std::size_t k = 0; k < sys.wall.size(); ++k) {
             HorizontalWall w = sys.wall[k];
@@ -276,10 +268,12 @@ private:
                 image_of_.push_back(i);
             }
     }
-    // The contacts of particle i with the image of particle j above the cell
-    // (d = x_i − x_image, minimum image in x).
-    void add_image_contacts(const System<S>& sys, std::uint32_t i, std::uint32_t j, const Vec2& d, double h,
-                            double beta) {
+    // The contacts of particles i and j (d = x_i − x_j, minimum image in x) as
+    // rows of group g; with `height`, j is seen through its image above a
+    // Lees–Edwards cell and the height's mass enters the rows. Returns the
+    // number of contact points (2: a side–side pair).
+    int add_pair_contacts(ContactGroup<PairLaw>& g, const System<S>& sys, std::uint32_t i, std::uint32_t j,
+                          const Vec2& d, double h, double beta, const BodyMotion* height = nullptr) {
         FramePair fp;
         const Pose image_j{predicted_[i].x - d, predicted_[j].theta};
         collide(sys.shape[i], predicted_[i], sys.shape[j], image_j, settings_.alert, fp);
@@ -287,9 +281,10 @@ private:
             ContactFrame f = fp.frame[k];
             f.i = i;
             f.j = j;
-            images_.add(f, pair_law_, sys.motion, h, beta);
-            add_height_mass(images_.rows.back(), sys.motion[sys.lees_edwards->body]);
+            g.add(f, pair_law_, sys.motion, h, beta);
+            if (height) add_height_mass(g.rows.back(), *height);
         }
+        return fp.count;
     }
     // The height and the shift of a Lees–Edwards cell by the θ-method, then the
     // particles that left through the top or the bottom back into the cell.
