@@ -101,16 +101,18 @@ std::vector<std::string> split_words(const std::string& s) {
 
 std::vector<Case> make_cases(const Options& o) {
     std::vector<Case> cases;
+    // runs of the two cells never share a name (and so are never taken for each other)
+    const std::string cell_suffix = o.cell == "walls" ? "" : "_lees-edwards";
     for (long long seed = 1; seed <= o.seeds; ++seed) {
         for (double m : parse_list("mu-r", o.mu_r)) {
             if (m < 0.0 || m > 10.0) throw gouge::UsageError(fmt::format("--mu-r: {} is outside [0, 10]", m));
-            cases.push_back({fmt::format("disks_mur{:.4g}_seed{}", m, seed), "disks", m, 0, seed});
+            cases.push_back({fmt::format("disks_mur{:.4g}_seed{}{}", m, seed, cell_suffix), "disks", m, 0, seed});
         }
         for (double n : parse_list("sides", o.sides)) {
             const int k = static_cast<int>(n);
             if (k != n || (!(k >= 3 && k <= 8) && k != 10 && k != 12 && k != 15 && k != 20 && k != 30 && k != 60))
                 throw gouge::UsageError(fmt::format("--sides: {} is not supported (3-8, 10, 12, 15, 20, 30 or 60)", n));
-            cases.push_back({fmt::format("polygons_ns{:02d}_seed{}", k, seed), "polygons", 0.0, k, seed});
+            cases.push_back({fmt::format("polygons_ns{:02d}_seed{}{}", k, seed, cell_suffix), "polygons", 0.0, k, seed});
         }
     }
     return cases;

@@ -130,6 +130,15 @@ int run(const Options& o, Law law) {
     fs::create_directories(dir);
     gouge::ShearCell<S, Law> cell(o.cell, law);
     const auto& s = cell.settings();
+    {  // the bulk window must fit in the dense cell: checked before any work, with a dense solid fraction
+        const double dense_height = cell.solid_fraction() * cell.thickness() / 0.86;
+        if (!cell.lees_edwards() && 2.0 * o.bulk_margin >= 0.9 * dense_height) {
+            fmt::print(stderr, "gouge-shear: error: --bulk-margin {} leaves no bulk window in a cell about {:.1f} d "
+                       "high once compacted (it must be below {:.1f})\n", o.bulk_margin, dense_height,
+                       0.45 * dense_height);
+            return 2;
+        }
+    }
     fmt::print("gouge-shear {}: {} {}, d in [{}, {}] d (number mean {:.4f} d), L = {:.2f} d, mu_s = {}, mu_r = {}\n",
                gouge::version_string, s.particles, shape_name<S>(), s.d_min, s.d_max, cell.mean_diameter(), cell.width(),
                o.mu_s, o.mu_r);
@@ -273,7 +282,9 @@ int run(const Options& o, Law law) {
         series["ac"].push_back(a.a_c), series["an"].push_back(a.a_n), series["at"].push_back(a.a_t), series["thc"].push_back(a.theta_c);
         series["harm"].push_back(a.harmonic_q_over_p());
         series["ac_fit"].push_back(af.a_c), series["an_fit"].push_back(af.a_n), series["at_fit"].push_back(af.a_t);
-        series["harm_fit"].push_back(af.harmonic_q_over_p());
+        // the fits estimate the model's coefficients: their prediction is the model's own
+        series["harm_fit"].push_back(gouge::FourierAnisotropy{af.a_c, af.a_n, af.a_t}.harmonic_q_over_p());
+        series["dxy"].push_back(c.stress.xy - c.stress.yx);
         series["ac_x"].push_back(a.exact.a_c), series["an_x"].push_back(a.exact.a_n);
         series["at_x"].push_back(a.exact.a_t), series["harm_x"].push_back(a.exact.harmonic_q_over_p());
         // the bulk: the band away from the walls
@@ -285,14 +296,17 @@ int run(const Options& o, Law law) {
         const auto b = gouge::measure_bulk(sys, sc.stepper().pair_contacts(), sc.stepper().wall_contacts(), dt,
                                            window, cell.width());
         const auto& ba = b.anisotropy;
+        const double empty = b.particles == 0 ? NAN : 0.0;  // a momentarily empty band enters no mean
         for (const auto& [key, v] : std::initializer_list<std::pair<const char*, double>>{
-                 {"b_qp", b.inv.q_over_p}, {"b_nu", b.solid_fraction}, {"b_z", b.z.z}, {"b_zb", b.z.z_backbone},
-                 {"b_fl", b.z.floating_fraction}, {"b_sxx", b.stress.xx}, {"b_sxy", b.stress.xy},
+                 {"b_qp", b.inv.q_over_p + empty}, {"b_nu", b.solid_fraction}, {"b_z", b.z.z + empty},
+                 {"b_zb", b.z.z_backbone + empty}, {"b_fl", b.z.floating_fraction + empty},
+                 {"b_dxy", b.stress.xy - b.stress.yx}, {"b_sxx", b.stress.xx}, {"b_sxy", b.stress.xy},
                  {"b_syx", b.stress.yx}, {"b_syy", b.stress.yy}, {"b_angle", b.inv.angle}, {"b_asym", b.inv.asymmetry},
                  {"b_ac", ba.a_c}, {"b_an", ba.a_n}, {"b_at", ba.a_t}, {"b_thc", ba.theta_c},
                  {"b_harm", ba.harmonic_q_over_p()}, {"b_ac_x", ba.exact.a_c}, {"b_an_x", ba.exact.a_n},
                  {"b_at_x", ba.exact.a_t}, {"b_harm_x", ba.exact.harmonic_q_over_p()}, {"b_ac_fit", b.fitted.a_c},
-                 {"b_an_fit", b.fitted.a_n}, {"b_at_fit", b.fitted.a_t}, {"b_harm_fit", b.fitted.harmonic_q_over_p()},
+                 {"b_an_fit", b.fitted.a_n}, {"b_at_fit", b.fitted.a_t},
+                 {"b_harm_fit", gouge::FourierAnisotropy{b.fitted.a_c, b.fitted.a_n, b.fitted.a_t}.harmonic_q_over_p()},
                  {"b_n", double(b.particles)}})
             series[key].push_back(v);
         if (c.strain >= 0.5 * s.strain) {
@@ -363,7 +377,9 @@ int run(const Options& o, Law law) {
     const double from = 0.5 * s.strain;
     // mean, standard deviation and standard error (block averaging) over the last half;
     // correlation_strain: the strain between effectively independent samples
-    const double sample_strain = cell.shear_rate() * dt * static_cast<double>(sample_every);
+    const auto& sampled = series["strain"];  // the strain between samples, as sheared
+    const double sample_strain = sampled.size() >= 2 ? (sampled.back() - sampled.front()) / double(sampled.size() - 1)
+                                                     : cell.shear_rate() * dt * static_cast<double>(sample_every);
     auto finite_or_null = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
     auto stat = [&](const char* key) {
         const auto m = gouge::statistics_from(series["strain"], series[key], from);
@@ -372,11 +388,14 @@ int run(const Options& o, Law law) {
                               {"correlation_strain", finite_or_null(m.inefficiency * sample_strain)},
                               {"sem_converged", m.plateau}, {"samples", m.samples}};
     };
-    // |<s_xy> - <s_yx>| / |<s_xy> + <s_yx>| of the time-averaged components
-    auto asymmetry_of_means = [&](const char* xy, const char* yx) {
+    // |<s_xy> - <s_yx>| / |<s_xy> + <s_yx>| of the time-averaged components, with its standard error
+    // from the block-averaged difference s_xy - s_yx
+    auto asymmetry_of_means = [&](const char* xy, const char* yx, const char* difference) {
         const double a = gouge::statistics_from(series["strain"], series[xy], from).mean;
         const double b = gouge::statistics_from(series["strain"], series[yx], from).mean;
-        return finite_or_null(std::abs(a - b) / std::abs(a + b));
+        const auto d = gouge::statistics_from(series["strain"], series[difference], from);
+        return nlohmann::json{{"mean", finite_or_null(std::abs(a - b) / std::abs(a + b))},
+                              {"sem", finite_or_null(d.sem / std::abs(a + b))}, {"sem_converged", d.plateau}};
     };
     const long step = st.step;
     const double steps_d = std::max(1.0, double(step));
@@ -403,7 +422,7 @@ int run(const Options& o, Law law) {
     j["asymmetry"] = stat("asym");
     j["sigma_xx"] = stat("sxx");
     j["sigma_yx"] = stat("syx");
-    j["asymmetry_of_mean_stress"] = asymmetry_of_means("sxy", "syx");
+    j["asymmetry_of_mean_stress"] = asymmetry_of_means("sxy", "syx", "dxy");
     j["principal_angle"] = stat("angle");
     j["natural_map_error"] = stat("err");
     j["anisotropy"] = {{"method", "tensors (fabric and force tensors, physics.md 6)"},
@@ -448,7 +467,7 @@ int run(const Options& o, Law law) {
                  {"sigma_yx", stat("b_syx")},
                  {"sigma_yy", stat("b_syy")},
                  {"principal_angle", stat("b_angle")},
-                 {"asymmetry", asymmetry_of_means("b_sxy", "b_syx")},
+                 {"asymmetry", asymmetry_of_means("b_sxy", "b_syx", "b_dxy")},
                  {"asymmetry_per_step", stat("b_asym")},
                  {"anisotropy",
                   {{"a_c", stat("b_ac")}, {"a_n", stat("b_an")}, {"a_t", stat("b_at")}, {"theta_c", stat("b_thc")},
@@ -550,8 +569,10 @@ int run(const Options& o, Law law) {
         fmt::print("\n");
     };
     const auto& bulk = j["bulk"];
-    fmt::print("\nsteady state over strain [{:.2f}, {:.2f}] ({} samples; mean ± standard error; bulk: more than {} d "
-               "from the walls):\n", from, cell.strain(), j["q_over_p"]["samples"].get<std::size_t>(), o.bulk_margin);
+    fmt::print("\nsteady state over strain [{:.2f}, {:.2f}] ({} samples; mean ± standard error; bulk: {}):\n", from,
+               cell.strain(), j["q_over_p"]["samples"].get<std::size_t>(),
+               cell.lees_edwards() ? std::string("the whole Lees-Edwards cell")
+                                   : fmt::format("more than {} d from the walls", o.bulk_margin));
     row("q/p", j["q_over_p"], bulk["q_over_p"]);
     row("solid fraction", j["solid_fraction"], bulk["solid_fraction"]);
     row("coordination z", j["coordination"], bulk["coordination"]);
@@ -568,8 +589,9 @@ int run(const Options& o, Law law) {
     row("a_n", j["anisotropy"]["a_n"], bulk["anisotropy"]["a_n"]);
     row("a_t", j["anisotropy"]["a_t"], bulk["anisotropy"]["a_t"]);
     row("(a_c + a_n + a_t)/2", j["anisotropy"]["harmonic_q_over_p"], bulk["anisotropy"]["harmonic_q_over_p"]);
-    fmt::print("  {:<26} {:>9.5f}   bulk {:.5f}\n", "stress asymmetry (means)", number(j["asymmetry_of_mean_stress"]),
-               number(bulk["asymmetry"]));
+    fmt::print("  {:<26} {:>9.5f} ± {:.5f}   bulk {:.5f} ± {:.5f}\n", "stress asymmetry (means)",
+               number(j["asymmetry_of_mean_stress"]["mean"]), number(j["asymmetry_of_mean_stress"]["sem"]),
+               number(bulk["asymmetry"]["mean"]), number(bulk["asymmetry"]["sem"]));
     fmt::print("  {:<26} {:>10.3f}   (f/<f> in [{}, {}])\n  {:<26} {:>10.3f}   (f/<f> in [{}, {}])\n", "PDF alpha",
                pdf_fit.alpha, o.pdf.alpha_from, o.pdf.alpha_to, "PDF beta", pdf_fit.beta, o.pdf.beta_from,
                o.pdf.beta_to);
@@ -683,7 +705,13 @@ int main(int argc, char** argv) {
             throw gouge::UsageError("--pdf-alpha-from must be below --pdf-alpha-to");
         if (o.pdf.beta_from >= o.pdf.beta_to) throw gouge::UsageError("--pdf-beta-from must be below --pdf-beta-to");
         if (cli.given("sides") && o.shape != "polygon") throw gouge::UsageError("--sides needs --shape polygon");
+        if (o.profile_classes != 0 && o.profile_classes < 3)
+            throw gouge::UsageError(fmt::format("--profile-classes: {} is too few (0: automatic, or at least 3)",
+                                                o.profile_classes));
         if (!fc2d_at.empty()) {
+            if (o.cell_kind == "lees-edwards")
+                throw gouge::UsageError("--fc2d-at: the Lees-Edwards cell's contacts across its boundary involve the "
+                                        "cell's height, which an fc2d problem cannot hold; use it with --cell walls");
             if (o.mu_r > 0.0)
                 throw gouge::UsageError("--fc2d-at: fc2d problems have no rolling unknown; use it with --mu-r 0");
             for (const std::string& item : gouge::comma_items(fc2d_at)) {

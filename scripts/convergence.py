@@ -212,7 +212,41 @@ def main():
                  f"strain {args.strain}; error bars 2 standard errors)", fontsize=10)
     fig.tight_layout()
     fig.savefig(os.path.join(args.out, "convergence.png"), dpi=110)
-    print(f"wrote {args.out}/convergence.csv, convergence.md, convergence.png ({len(rows)} runs)")
+    cost_accuracy_figure(args, rows, materials)
+    print(f"wrote {args.out}/convergence.csv, convergence.md, convergence.png, cost_accuracy.png ({len(rows)} runs)")
+
+
+def cost_accuracy_figure(args, rows, materials):
+    """Cost per unit strain against the accuracy measure of docs/accuracy.md: the
+    distance of q/p and nu from the reference run, in combined standard errors."""
+    fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
+    markers = {"step": "o", "theta": "s", "beta": "^", "tol": "D", "default": "*"}
+    for m in materials:
+        mine = [r for r in rows if r["material"] == m and "q_over_p_minus_ref" in r]
+        for r in mine:
+            varied = [k for k in ("theta", "beta", "tol") if r[k] != DEFAULT[k]]
+            kind = varied[0] if varied else ("step" if r["step"] != DEFAULT["step"] else "default")
+            x = r["cost_updates_per_strain"]
+            for a, key in zip(ax, ["q_over_p", "solid_fraction"]):
+                ref = [q for q in rows if q["material"] == m and q["step"] == 5e-5 and q["theta"] == 0.5 and
+                       q["beta"] == 0.05 and q["tol"] == DEFAULT["tol"]][0]
+                se = math.hypot(r[key + "_sem"], ref[key + "_sem"])
+                y = abs(r[key] - ref[key]) / se if se > 0 else 0.0
+                a.scatter([x], [y], marker=markers[kind], s=60 if kind == "default" else 30,
+                          color="tab:red" if kind == "default" else "tab:blue")
+                label = (f"Δγ {r['step']:g}" + (f", θ {r['theta']:g}" if r["theta"] != 0.5 else "") +
+                         (f", β {r['beta']:g}" if r["beta"] != 0.05 else "") +
+                         (f", tol {r['tol']:g}" if r["tol"] != DEFAULT["tol"] else ""))
+                a.annotate(label, (x, y), fontsize=6, xytext=(3, 3), textcoords="offset points")
+    for a, name in zip(ax, ["q/p", "ν"]):
+        a.set_xscale("log")
+        a.axhline(1.0, color="0.5", ls=":", lw=1)
+        a.axhline(2.0, color="0.5", ls="--", lw=1)
+        a.set_xlabel("cost: contact updates per unit strain")
+        a.set_ylabel(f"|{name} − reference| / combined standard error")
+    ax[0].set_title("reference: Δγ 5e-5, θ 0.5, β 0.05, tol 1.666e-4; dotted 1, dashed 2 s.e.", fontsize=8)
+    fig.tight_layout()
+    fig.savefig(os.path.join(args.out, "cost_accuracy.png"), dpi=110)
 
 
 if __name__ == "__main__":

@@ -7,7 +7,9 @@
 set -euo pipefail
 exe="$1"; bands="$2"; out="$3"
 rm -rf "$out"
+[ -f "$bands" ] || { echo "FAIL: no bands file $bands (scripts/record_bands.py --write makes it)"; exit 1; }
 mapfile -t args < <(/usr/bin/python3 -c "import json,sys; print('\n'.join(json.load(open(sys.argv[1]))['args']))" "$bands")
+[ ${#args[@]} -gt 0 ] || { echo "FAIL: $bands names no arguments"; exit 1; }
 "$exe" "${args[@]}" --seed 1 --out "$out" >/dev/null
 /usr/bin/python3 - "$bands" "$out/summary.json" <<'PY'
 import json, sys

@@ -1,6 +1,7 @@
 // Bulk measures on a sheared cell: the torque balance behind the stress
-// asymmetry (whole cell and band), the band covering the cell giving the
-// whole-cell values, and the band's stress against the walls' tractions.
+// asymmetry (whole cell and band), and the band covering the cell giving the
+// whole-cell values (the band's stress against the walls' tractions is
+// checked in test_shear_cell.cpp).
 #include <catch2/catch.hpp>
 
 #include "gouge/analysis/bulk_window.hpp"

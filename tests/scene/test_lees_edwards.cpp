@@ -69,6 +69,31 @@ TEST_CASE("Lees-Edwards: a pair across the sliding boundary equals the same pair
     }
 }
 
+TEST_CASE("Lees-Edwards: the height of finite mass takes the impulses across the boundary", "[scene][lees-edwards]") {
+    // M (dH/dt after - before) = h load - sum of the y impulses on the particles below the boundary
+    System<Disk> sys;
+    sys.box = PeriodicBox{10.0};
+    sys.add_particle(Disk{0.38}, Pose{Vec2{5.0, 9.6}, 0.2}, 1.0, Vec2{0.2, -0.1}, 0.3);
+    sys.add_particle(Disk{0.38}, Pose{Vec2{2.1, 0.35}, 0.1}, 1.0, Vec2{-0.3, -0.4}, -0.2);
+    const double M = 2.0, load = -0.5, h = 0.01;
+    sys.add_lees_edwards(10.0, 0.1, M, load);
+    sys.lees_edwards->shift = 3.0;
+    MoreauJean<Disk, RollingFriction, RoughWall> stepper(RollingFriction(0.4, 0.1), RoughWall{}, step_settings(h));
+    const double before = sys.motion[sys.lees_edwards->body].vy;
+    const auto report = stepper.step(sys);
+    REQUIRE(stepper.image_contacts().size() == 1);
+    double py = 0.0;
+    for (const auto& r : stepper.image_contacts().rows) py += r.ny * r.R[0] + r.nx * r.R[1];
+    CHECK(py != 0.0);
+    const double after = sys.motion[sys.lees_edwards->body].vy;
+    CHECK(M * (after - before) == Approx(h * load - py).margin(1e-13));
+    // and the contact law holds at the image's velocity, height included
+    CHECK(report.solve.converged);
+    CHECK(report.natural_map_error < 1e-10);
+    // the particles' momentum is the contact's to exchange: equal and opposite
+    CHECK(sys.mass[0] * (sys.motion[0].vy + 0.1) + sys.mass[1] * (sys.motion[1].vy + 0.4) == Approx(0.0).margin(1e-13));
+}
+
 TEST_CASE("Lees-Edwards: the x-momentum in the sheared frame is conserved through contacts and wraps", "[scene][lees-edwards]") {
     // a dense random gas of disks sheared at a fixed height: sum m (v_x - rate y) and sum m v_y
     // change only by round-off, though particles cross the sliding boundary

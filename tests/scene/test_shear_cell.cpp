@@ -55,8 +55,7 @@ void check_cell(Law law, std::size_t n, double strain, bool restore, double over
                           << " sigma_yx " << b_syx.mean);
     CHECK(std::abs(b_syy.mean - s.pressure) < 3.0 * b_syy.sem + 0.01 * s.pressure);
     CHECK(std::abs(b_sxy.mean - m_wall.mean) < 3.0 * b_sxy.sem + 0.01 * s.pressure);
-    CHECK(m_qp.mean > 0.1);  // a frictional packing resists shear
-    CHECK(m_qp.mean < 0.7);
+    // (q/p itself is checked against recorded multi-seed bands by the physics.bands test)
     CHECK(statistics_from(g, conv, 0.0).mean > 0.95);  // capped steps end near tolerance (quad < 2 tol)
     CHECK(statistics_from(g, inum, from).mean < 1.5e-3);
     CHECK(*std::max_element(overlap.begin(), overlap.end()) < overlap_bound);

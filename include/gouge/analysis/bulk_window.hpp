@@ -9,7 +9,8 @@
 //   r_c the lever from the centre of i to the contact point and f_c the force
 //   on i (compression positive). A contact between two particles of the band
 //   thus adds f ⊗ ℓ, as in the whole-cell formula; one across the band's
-//   edge adds its inside particle's half. The antisymmetric part is exactly
+//   edge adds its inside particle's term −f ⊗ r_i (half of f ⊗ ℓ between
+//   equal disks). The antisymmetric part is exactly
 //   the couples on the band's particles: V_b (σ_yx − σ_xy) = Σ_{i in band}
 //   (Σ_c M_c − I_i ω̇_i), M_c the rolling couples.
 // * Solid fraction: the area of the particles' parts inside the band

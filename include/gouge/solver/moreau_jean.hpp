@@ -256,13 +256,17 @@ private:
         const double h = settings_.dt, th = settings_.theta;
         const BodyMotion& m = sys.motion[le.body];
         const Vec2 offset{le.shift + (1.0 - th) * h * m.vx, le.height + (1.0 - th) * h * m.vy};
-        double reach = 0.0;
-        for (std::size_t i = 0; i < n; ++i) reach = std::max(reach, bound_[i]);
+        double reach = 0.0, beyond_top = 0.0;
+        for (std::size_t i = 0; i < n; ++i) {
+            reach = std::max(reach, bound_[i]);
+            beyond_top = std::max(beyond_top, predicted_[i].x.y() - offset.y());  // predicted above the top
+        }
         reach = 2.0 * reach + settings_.alert;
         require(offset.y() > 2.0 * reach, "step: a Lees–Edwards cell must be higher than twice the contact reach");
+        const double band = reach + beyond_top;  // every partner of a particle near (or past) the top
         image_of_.clear();
         for (std::uint32_t i = 0; i < n; ++i)
-            if (predicted_[i].x.y() < reach) {
+            if (predicted_[i].x.y() < band) {
                 centre_.push_back(predicted_[i].x + offset);
                 bound_.push_back(bound_[i]);
                 image_of_.push_back(i);
