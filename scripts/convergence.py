@@ -14,6 +14,8 @@ For each material, one parameter is varied at a time about the defaults
   theta            0.5, 0.75, 1                 at 2e-4 and at 5e-5
   beta             0, 0.05, 0.2
   tolerance        1e-3, 1.666e-4, 2e-5
+The solver's cap is 4000 iterations and a run is not stopped when it sits at
+the cap (a tolerance out of reach is a point of the study, not a failure).
 Every run reads its bulk measures and their standard errors (block
 averaging over the last half of the strain) from summary.json. Runs already
 done (DIR/runs/NAME/summary.json) are skipped: the same command continues.
@@ -74,7 +76,7 @@ def run_one(args, material, r):
         return name, "skipped"
     cmd = [args.exe, "--particles", str(args.particles), "--strain", str(args.strain), "--cell", args.cell,
            "--strain-per-step", f"{r['step']:g}", "--theta", f"{r['theta']:g}", "--overlap-correction",
-           f"{r['beta']:g}", "--tol", f"{r['tol']:g}", "--max-iter", "4000", "--seed", str(args.seed), "--quiet",
+           f"{r['beta']:g}", "--tol", f"{r['tol']:g}", "--max-iter", "4000", "--max-unconverged-steps", "0", "--seed", str(args.seed), "--quiet",
            "--checkpoint-every", "5000", "--out", out] + MATERIALS[material][1]
     if os.path.exists(os.path.join(out, "checkpoint.bin")):
         cmd.append("--resume")
