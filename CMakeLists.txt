@@ -32,6 +32,8 @@ if(GOUGE_SANITIZE)
   target_compile_options(gouge_project_options INTERFACE -fsanitize=${GOUGE_SANITIZE} -fno-sanitize-recover=all
                          -fno-omit-frame-pointer -Wno-maybe-uninitialized)
   target_link_options(gouge_project_options INTERFACE -fsanitize=${GOUGE_SANITIZE} -fno-sanitize-recover=all)
+  # tests whose physics needs long runs run short under the sanitizers (they look for memory errors there)
+  target_compile_definitions(gouge_project_options INTERFACE GOUGE_SANITIZED)
 endif()
 
 if(GOUGE_BUILD_EXAMPLES)

@@ -145,7 +145,11 @@ TEST_CASE("Lees-Edwards: the x-momentum in the sheared frame is conserved throug
 TEST_CASE("Lees-Edwards cell: sigma_yy held at sigma_n, sigma_xy = the traction across y = H, a linear profile", "[scene][lees-edwards]") {
     ShearCellSettings s;
     s.particles = 200;
+#ifdef GOUGE_SANITIZED
+    s.strain = 0.25;  // under the sanitizers: the same code paths, too short for the statistics below
+#else
     s.strain = 1.0;
+#endif
     s.seed = 2;
     s.lees_edwards = true;
     ShearCell<Disk, Coulomb> cell(s, Coulomb(0.4));
@@ -164,6 +168,10 @@ TEST_CASE("Lees-Edwards cell: sigma_yy held at sigma_n, sigma_xy = the traction 
         profiles.add(cell.system(), 0.0, cell.thickness(), cell.width(), cell.shear_rate() * cell.thickness(),
                      cell.shear_rate(), true);
     }
+#ifdef GOUGE_SANITIZED
+    CHECK(std::isfinite(statistics_from(g, syy, 0.0).mean));
+    return;
+#endif
     const auto m_syy = statistics_from(g, syy, 0.0), m_sxy = statistics_from(g, sxy, 0.0);
     const auto m_tr = statistics_from(g, traction, 0.0);
     INFO("sigma_yy " << m_syy.mean << " +- " << m_syy.sem << ", sigma_xy " << m_sxy.mean << ", traction " << m_tr.mean);
