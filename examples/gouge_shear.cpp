@@ -47,7 +47,8 @@ struct Options {
 
 std::string duration(double s) {
     if (s < 120) return fmt::format("{:.0f}s", s);
-    return fmt::format("{:.0f}m{:02.0f}s", std::floor(s / 60), std::fmod(s, 60));
+    const long whole = std::lround(s);  // rounded once: never "3m60s"
+    return fmt::format("{}m{:02d}s", whole / 60, static_cast<int>(whole % 60));
 }
 
 template <class S>
@@ -589,7 +590,7 @@ int run(const Options& o, Law law) {
     row("a_n", j["anisotropy"]["a_n"], bulk["anisotropy"]["a_n"]);
     row("a_t", j["anisotropy"]["a_t"], bulk["anisotropy"]["a_t"]);
     row("(a_c + a_n + a_t)/2", j["anisotropy"]["harmonic_q_over_p"], bulk["anisotropy"]["harmonic_q_over_p"]);
-    fmt::print("  {:<26} {:>9.5f} ± {:.5f}   bulk {:.5f} ± {:.5f}\n", "stress asymmetry (means)",
+    fmt::print("  {:<26} {:>9.2g} ± {:.2g}   bulk {:.2g} ± {:.2g}\n", "stress asymmetry (means)",
                number(j["asymmetry_of_mean_stress"]["mean"]), number(j["asymmetry_of_mean_stress"]["sem"]),
                number(bulk["asymmetry"]["mean"]), number(bulk["asymmetry"]["sem"]));
     fmt::print("  {:<26} {:>10.3f}   (f/<f> in [{}, {}])\n  {:<26} {:>10.3f}   (f/<f> in [{}, {}])\n", "PDF alpha",
