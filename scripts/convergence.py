@@ -39,12 +39,10 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-MATERIALS = {
-    "disk0": ("disks, mu_r = 0", ["--shape", "disk", "--mu-r", "0"]),
-    "disk01": ("disks, mu_r = 0.1", ["--shape", "disk", "--mu-r", "0.1"]),
-    "octagon": ("octagons", ["--shape", "polygon", "--sides", "8"]),
-    "square": ("squares", ["--shape", "polygon", "--sides", "4"]),
-}
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from sweep import MATERIALS as SWEEP_MATERIALS  # noqa: E402  (the same materials as the stability map)
+
+MATERIALS = {k: SWEEP_MATERIALS[k] for k in ("disk0", "disk01", "octagon", "square")}
 DEFAULT = {"step": 2e-4, "theta": 0.5, "beta": 0.05, "tol": 1.666e-4}
 MEASURES = [("q_over_p", "q/p"), ("solid_fraction", "ν"), ("coordination", "z"), ("a_c", "a_c"), ("a_n", "a_n"),
             ("a_t", "a_t"), ("alpha", "α"), ("beta_pdf", "β (PDF)")]
@@ -125,10 +123,15 @@ def main():
     for m in materials:
         if m not in MATERIALS:
             sys.exit(f"convergence.py: error: unknown material '{m}' (known: {', '.join(MATERIALS)})")
+    if args.jobs < 1:
+        sys.exit("convergence.py: error: --jobs must be at least 1")
+    g = grid()
+    try:
+        picked = [g[int(k)] for k in args.only.split(",")] if args.only else g
+    except (ValueError, IndexError):
+        sys.exit(f"convergence.py: error: --only takes grid indices 0..{len(g) - 1}, comma-separated: '{args.only}'")
     os.makedirs(os.path.join(args.out, "runs"), exist_ok=True)
     if not args.plot_only:
-        g = grid()
-        picked = [g[int(k)] for k in args.only.split(",")] if args.only else g
         todo = [(m, r) for m in materials for r in picked]
         with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
             for k, (name, what) in enumerate(pool.map(lambda mr: run_one(args, *mr), todo)):
