@@ -294,8 +294,8 @@ int run(const Options& o, Law law) {
         const gouge::BulkWindow window = cell.lees_edwards()
                                              ? gouge::BulkWindow{0.0, y1, y1}
                                              : gouge::BulkWindow{y0 + o.bulk_margin, y1 - o.bulk_margin};
-        const auto b = gouge::measure_bulk(sys, sc.stepper().pair_contacts(), sc.stepper().wall_contacts(), dt,
-                                           window, cell.width());
+        const auto b = gouge::measure_bulk(sys, sc.stepper().pair_contacts(), sc.stepper().wall_contacts(), forces,
+                                           dt, window, cell.width());
         const auto& ba = b.anisotropy;
         const double empty = b.particles == 0 ? NAN : 0.0;  // a momentarily empty band enters no mean
         for (const auto& [key, v] : std::initializer_list<std::pair<const char*, double>>{
@@ -426,18 +426,20 @@ int run(const Options& o, Law law) {
     j["asymmetry_of_mean_stress"] = asymmetry_of_means("sxy", "syx", "dxy");
     j["principal_angle"] = stat("angle");
     j["natural_map_error"] = stat("err");
-    j["anisotropy"] = {{"method", "tensors (fabric and force tensors, physics.md 6)"},
-                       {"a_c", stat("ac")},
-                       {"a_n", stat("an")},
-                       {"a_t", stat("at")},
-                       {"theta_c", stat("thc")},
-                       {"harmonic_q_over_p", stat("harm")},
-                       {"exact",
-                        {{"a_c", stat("ac_x")}, {"a_n", stat("an_x")}, {"a_t", stat("at_x")},
-                         {"harmonic_q_over_p", stat("harm_x")}}},
-                       {"from_histograms",
-                        {{"a_c", stat("ac_fit")}, {"a_n", stat("an_fit")}, {"a_t", stat("at_fit")},
-                         {"harmonic_q_over_p", stat("harm_fit")}}}};
+    // the anisotropies of the series whose keys start with `p` ("": the whole cell, "b_": the bulk)
+    auto anisotropy_json = [&](const std::string& p) {
+        auto s3 = [&](const char* tail) { return stat((p + tail).c_str()); };
+        return nlohmann::json{{"a_c", s3("ac")}, {"a_n", s3("an")}, {"a_t", s3("at")}, {"theta_c", s3("thc")},
+                              {"harmonic_q_over_p", s3("harm")},
+                              {"exact",
+                               {{"a_c", s3("ac_x")}, {"a_n", s3("an_x")}, {"a_t", s3("at_x")},
+                                {"harmonic_q_over_p", s3("harm_x")}}},
+                              {"from_histograms",
+                               {{"a_c", s3("ac_fit")}, {"a_n", s3("an_fit")}, {"a_t", s3("at_fit")},
+                                {"harmonic_q_over_p", s3("harm_fit")}}}};
+    };
+    j["anisotropy"] = anisotropy_json("");
+    j["anisotropy"]["method"] = "tensors (fabric and force tensors, physics.md 6)";
     auto pdf_json = [&](const gouge::ForcePdf& fp) {
         const auto fit = fp.fit(o.pdf);
         return nlohmann::json{{"alpha", finite_or_null(fit.alpha)},
@@ -470,15 +472,7 @@ int run(const Options& o, Law law) {
                  {"principal_angle", stat("b_angle")},
                  {"asymmetry", asymmetry_of_means("b_sxy", "b_syx", "b_dxy")},
                  {"asymmetry_per_step", stat("b_asym")},
-                 {"anisotropy",
-                  {{"a_c", stat("b_ac")}, {"a_n", stat("b_an")}, {"a_t", stat("b_at")}, {"theta_c", stat("b_thc")},
-                   {"harmonic_q_over_p", stat("b_harm")},
-                   {"exact",
-                    {{"a_c", stat("b_ac_x")}, {"a_n", stat("b_an_x")}, {"a_t", stat("b_at_x")},
-                     {"harmonic_q_over_p", stat("b_harm_x")}}},
-                   {"from_histograms",
-                    {{"a_c", stat("b_ac_fit")}, {"a_n", stat("b_an_fit")}, {"a_t", stat("b_at_fit")},
-                     {"harmonic_q_over_p", stat("b_harm_fit")}}}}},
+                 {"anisotropy", anisotropy_json("b_")},
                  {"pdf", pdf_json(bulk_pdf)}};
     {  // the shear rate inside the window, from the velocity profile: its slope over the window's classes
         const auto rows = profiles.rows();

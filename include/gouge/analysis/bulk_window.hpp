@@ -163,10 +163,12 @@ struct BulkSample {
 };
 
 /// All bulk measures in band `w` of a cell of width L: pair and wall groups,
+/// their pair forces (pair_forces(pairs, h), computed once by the caller),
 /// forces = impulses / h.
 template <Shape S, ContactLaw P, ContactLaw W>
 [[nodiscard]] BulkSample measure_bulk(const System<S>& sys, const ContactGroup<P>& pairs, const ContactGroup<W>& walls,
-                                      double h, const BulkWindow& w, double width) {
+                                      const std::vector<PairForce>& pair_forces_of_pairs, double h,
+                                      const BulkWindow& w, double width) {
     BulkSample b;
     const auto inside = particles_in(sys, w);
     for (char c : inside) b.particles += c != 0;
@@ -175,10 +177,17 @@ template <Shape S, ContactLaw P, ContactLaw W>
     b.solid_fraction = solid_fraction_in(sys, w, width);
     const auto edges = force_bearing_pairs(pairs);
     b.z = coordination_in(inside, edges, floating_particles(sys.particle_count(), edges, walls));
-    b.forces = forces_in(sys, pair_forces(pairs, h), w);
+    b.forces = forces_in(sys, pair_forces_of_pairs, w);
     b.anisotropy = anisotropy_from_tensors(b.forces);
     b.fitted = anisotropy_from_histograms(b.forces);
     return b;
+}
+
+/// The same, computing the pair forces itself.
+template <Shape S, ContactLaw P, ContactLaw W>
+[[nodiscard]] BulkSample measure_bulk(const System<S>& sys, const ContactGroup<P>& pairs, const ContactGroup<W>& walls,
+                                      double h, const BulkWindow& w, double width) {
+    return measure_bulk(sys, pairs, walls, pair_forces(pairs, h), h, w, width);
 }
 
 }  // namespace gouge
