@@ -22,7 +22,7 @@ done (DIR/runs/NAME/summary.json) are skipped: the same command continues.
 Writes DIR/convergence.csv (one row per run), DIR/convergence.png (each
 measure against each parameter, error bars of two standard errors) and
 DIR/convergence.md (the table). The reference of a material is its run at the
-smallest step, theta 0.5, default beta and tolerance; `within_1se` says
+smallest step it has, theta 0.5, default beta and tolerance; `within_1se` says
 whether a run's q/p and nu lie within one combined standard error of it.
 """
 import argparse
@@ -61,6 +61,14 @@ def grid():
     for tol in [1e-3, 2e-5]:
         runs.append(dict(DEFAULT, tol=tol))
     return runs
+
+
+def reference(rows, material):
+    """[the reference run of a material]: its smallest step at the other defaults
+    (empty if it has none)."""
+    mine = [r for r in rows if r["material"] == material and r["theta"] == DEFAULT["theta"] and
+            r["beta"] == DEFAULT["beta"] and r["tol"] == DEFAULT["tol"]]
+    return [min(mine, key=lambda r: r["step"])] if mine else []
 
 
 def run_name(material, r):
@@ -141,8 +149,7 @@ def main():
         sys.exit("convergence.py: error: no finished run to collect")
     # the reference: the smallest step at the other defaults
     for m in materials:
-        ref = [r for r in rows if r["material"] == m and r["step"] == 5e-5 and r["theta"] == 0.5 and
-               r["beta"] == 0.05 and r["tol"] == DEFAULT["tol"]]
+        ref = reference(rows, m)
         for r in rows:
             if r["material"] != m:
                 continue
@@ -150,6 +157,7 @@ def main():
                 r["within_1se"] = ""
                 continue
             ok = True
+            r["reference_step"] = ref[0]["step"]
             for k in ["q_over_p", "solid_fraction"]:
                 se = math.hypot(r[k + "_sem"], ref[0][k + "_sem"])
                 r[k + "_minus_ref"] = r[k] - ref[0][k]
@@ -233,8 +241,7 @@ def cost_accuracy_figure(args, rows, materials):
             kind = varied[0] if varied else ("step" if r["step"] != DEFAULT["step"] else "default")
             x = r["cost_updates_per_strain"]
             for a, key in zip(ax, ["q_over_p", "solid_fraction"]):
-                ref = [q for q in rows if q["material"] == m and q["step"] == 5e-5 and q["theta"] == 0.5 and
-                       q["beta"] == 0.05 and q["tol"] == DEFAULT["tol"]][0]
+                ref = reference(rows, m)[0]
                 se = math.hypot(r[key + "_sem"], ref[key + "_sem"])
                 y = abs(r[key] - ref[key]) / se if se > 0 else 0.0
                 a.scatter([x], [y], marker=markers[kind], s=60 if kind == "default" else 30,
@@ -249,7 +256,8 @@ def cost_accuracy_figure(args, rows, materials):
         a.axhline(2.0, color="0.5", ls="--", lw=1)
         a.set_xlabel("cost: contact updates per unit strain")
         a.set_ylabel(f"|{name} − reference| / combined standard error")
-    ax[0].set_title("reference: Δγ 5e-5, θ 0.5, β 0.05, tol 1.666e-4; dotted 1, dashed 2 s.e.", fontsize=8)
+    ax[0].set_title("reference: each material's smallest Δγ at θ 0.5, β 0.05, tol 1.666e-4; dotted 1, dashed 2 s.e.",
+                    fontsize=8)
     fig.tight_layout()
     fig.savefig(os.path.join(args.out, "cost_accuracy.png"), dpi=110)
 
