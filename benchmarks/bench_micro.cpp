@@ -145,7 +145,7 @@ void narrow_pair(const std::string& name, const A& a, const B& b) {
     std::size_t frames = 0;
     const double t = time_per_call([&] {
         for (const auto& [pa, pb] : poses) {
-            gouge::FramePair fp;
+            gouge::ContactManifold fp;
             collide(a, pa, b, pb, 0.01, fp);
             frames += static_cast<std::size_t>(fp.count);
         }
@@ -164,7 +164,7 @@ void narrow_wall(const std::string& name, const A& a) {
     std::size_t frames = 0;
     const double t = time_per_call([&] {
         for (const auto& p : poses) {
-            gouge::FramePair fp;
+            gouge::ContactManifold fp;
             collide(a, p, w, 0.01, fp);
             frames += static_cast<std::size_t>(fp.count);
         }
@@ -240,9 +240,9 @@ void steps_against_n(const DiskCell& base, std::size_t max_n) {
             double detect = 0.0, solve = 0.0, total = 0.0, iterations = 0.0, updates = 0.0, contacts = 0.0;
             for (int s = 0; s < steps; ++s) {
                 const auto r = stepper.step(sys);
-                detect += r.seconds_detect;
-                solve += r.seconds_solve;
-                total += r.seconds_detect + r.seconds_build + r.seconds_solve + r.seconds_integrate;
+                detect += r.seconds.detect + r.seconds.rows;  // the detection and its rows, as before the stages
+                solve += r.seconds.solve;
+                total += r.seconds.total();
                 iterations += r.solve.iterations;
                 updates += static_cast<double>(r.solve.updates);
                 contacts += static_cast<double>(r.pair_contacts + r.wall_contacts);

@@ -31,16 +31,14 @@ void run(const std::string& shape, std::size_t n, double mu_r, Law law, int step
     cell.compact();
     cell.start_shear();
     while (cell.strain() < warmup) cell.step();
-    double detect = 0, build = 0, solve = 0, integrate = 0, iters = 0, contacts = 0, side_side = 0;
+    gouge::StageSeconds stages;
+    double iters = 0, contacts = 0, side_side = 0;
     std::size_t updates = 0, converged = 0;
     const auto t0 = std::chrono::steady_clock::now();
     for (int k = 0; k < steps; ++k) {
         const auto c = cell.step();
         const auto& r = c.report;
-        detect += r.seconds_detect;
-        build += r.seconds_build;
-        solve += r.seconds_solve;
-        integrate += r.seconds_integrate;
+        stages += r.seconds;
         iters += r.solve.iterations;
         contacts += static_cast<double>(r.pair_contacts + r.wall_contacts);
         side_side += static_cast<double>(r.side_side_pairs);
@@ -48,10 +46,11 @@ void run(const std::string& shape, std::size_t n, double mu_r, Law law, int step
         converged += r.solve.converged;
     }
     const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    const double step_time = detect + build + solve + integrate;
-    fmt::print("{},{},{},{},{},{},{:.4f},{:.3f},{:.1f},{:.1f},{:.1f},{:.4g},{:.4f},{:.4f},{:.4f},{:.3f},{},{}\n", commit, machine,
+    const double step_time = stages.total();
+    fmt::print("{},{},{},{},{},{},{:.4f},{:.3f},{:.1f},{:.1f},{:.1f},{:.4g},{:.4f},{:.4f},{:.4f},{:.4f},{:.3f},{},{}\n", commit, machine,
                shape, n, mu_r, steps, total, steps / total, contacts / steps, side_side / steps, iters / steps,
-               double(updates) / step_time, detect / step_time, build / step_time, solve / step_time,
+               double(updates) / step_time, stages.detect / step_time, stages.rows / step_time,
+               stages.warm_start / step_time, stages.solve / step_time,
                double(converged) / steps, threads, lees_edwards ? "lees-edwards" : "walls");
     std::fflush(stdout);
 }
@@ -80,7 +79,7 @@ int main(int argc, char** argv) {
     const std::string& machine = where.machine;
     if (where.header)
         fmt::print("commit,machine,shape,particles,mu_r,steps,seconds,steps_per_second,contacts,side_side_pairs,"
-                   "iterations_per_step,contact_updates_per_second,detect_fraction,build_fraction,solve_fraction,"
+                   "iterations_per_step,contact_updates_per_second,detect_fraction,rows_fraction,warm_start_fraction,solve_fraction,"
                    "converged_fraction,threads,cell\n");
     const auto N = static_cast<std::size_t>(n);
     const gouge::Coulomb coulomb(0.4);

@@ -66,7 +66,7 @@ struct RunState {
     int compaction_steps = 0;
     double step_seconds = 0.0, sum_iter = 0.0, sum_contacts = 0.0, max_overlap = 0.0, next_report = 0.0;
     double wall_seconds = 0.0;  // of earlier sessions of a resumed run
-    std::array<double, 4> stage{0, 0, 0, 0};
+    std::array<double, gouge::StageSeconds::names.size()> stage{};  // per stage, in StageSeconds' order
     std::uint64_t updates = 0, converged = 0, side_side = 0;
     std::map<std::string, std::vector<double>> series;  // sampled quantities of the summary
     std::vector<float> pdf, bulk_pdf;
@@ -101,7 +101,7 @@ struct RunState {
 };
 
 constexpr std::uint64_t checkpoint_magic = 0x31544b4345484347ull;  // "GCHECKT1"
-constexpr std::uint32_t checkpoint_version = 2;
+constexpr std::uint32_t checkpoint_version = 3;  // 3: eight stage times
 
 /// The options that decide the trajectory and its sampling: a resumed run must
 /// be given the same.
@@ -236,11 +236,9 @@ int run(const Options& o, Law law) {
     auto solver_statistics = [&](const gouge::CellSample& c, const auto&) {
         const auto& r = c.report;
         ++st.step;
-        st.step_seconds += r.seconds_detect + r.seconds_build + r.seconds_solve + r.seconds_integrate;
-        st.stage[0] += r.seconds_detect;
-        st.stage[1] += r.seconds_build;
-        st.stage[2] += r.seconds_solve;
-        st.stage[3] += r.seconds_integrate;
+        st.step_seconds += r.seconds.total();
+        const auto per_stage = r.seconds.values();
+        for (std::size_t k = 0; k < st.stage.size(); ++k) st.stage[k] += per_stage[k];
         st.updates += r.solve.updates;
         st.converged += r.solve.converged;
         st.sum_iter += r.solve.iterations;
@@ -439,7 +437,7 @@ int run(const Options& o, Law law) {
                                 {"harmonic_q_over_p", s3("harm_fit")}}}};
     };
     j["anisotropy"] = anisotropy_json("");
-    j["anisotropy"]["method"] = "tensors (fabric and force tensors, physics.md 6)";
+    j["anisotropy"]["method"] = "tensors (fabric and force tensors, docs/method.md, What is measured)";
     auto pdf_json = [&](const gouge::ForcePdf& fp) {
         const auto fit = fp.fit(o.pdf);
         return nlohmann::json{{"alpha", finite_or_null(fit.alpha)},
@@ -523,7 +521,8 @@ int run(const Options& o, Law law) {
     j["resumed"] = o.resume;
     j["wall_seconds"] = wall_seconds;
     j["step_seconds"] = step_seconds;
-    j["stage_seconds"] = {{"detect", st.stage[0]}, {"build", st.stage[1]}, {"solve", st.stage[2]}, {"integrate", st.stage[3]}};
+    for (std::size_t k = 0; k < st.stage.size(); ++k)
+        j["stage_seconds"][std::string(gouge::StageSeconds::names[k])] = st.stage[k];
     j["iterations_per_step"] = sum_iter / steps_d;
     j["contacts_per_step"] = st.sum_contacts / steps_d;
     j["contact_updates_per_second"] = step_seconds > 0 ? double(st.updates) / step_seconds : 0.0;

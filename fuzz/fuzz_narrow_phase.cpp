@@ -25,10 +25,10 @@ struct Bytes {
     }
 };
 
-void check(const gouge::FramePair& fp) {
+void check(const gouge::ContactManifold& fp) {
     if (fp.count < 0 || fp.count > 2) __builtin_trap();
     for (int k = 0; k < fp.count; ++k) {
-        const auto& f = fp.frame[k];
+        const auto& f = fp.point[k];
         const double v[] = {f.normal.x(), f.normal.y(), f.lever_i.x(), f.lever_i.y(), f.lever_j.x(),
                             f.lever_j.y(), f.branch.x(), f.branch.y(), f.gap, f.rolling_arm};
         for (double x : v)
@@ -43,10 +43,10 @@ void pair(Bytes& b, const A& a, const B& c) {
     const gouge::Pose pa{{0.0, 0.0}, b.number(-10.0, 10.0)};
     gouge::Pose pb{{scale * b.number(-3.0, 3.0), scale * b.number(-3.0, 3.0)}, b.number(-10.0, 10.0)};
     if (b.number(0.0, 1.0) < 0.1) pb.x = pa.x;  // coincident centres
-    gouge::FramePair fp;
+    gouge::ContactManifold fp;
     collide(a, pa, c, pb, b.number(0.0, 0.5), fp);
     check(fp);
-    gouge::FramePair fw;
+    gouge::ContactManifold fw;
     collide(a, pa, gouge::HorizontalWall{b.number(-3.0, 3.0), b.number(0.0, 1.0) < 0.5 ? 1.0 : -1.0, 0.0},
             b.number(0.0, 0.5), fw);
     check(fw);

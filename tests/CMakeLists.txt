@@ -16,8 +16,10 @@ add_executable(gouge-tests
   scene/test_shear_cell.cpp
   scene/test_bulk.cpp
   scene/test_lees_edwards.cpp
+  scene/test_manifolds.cpp
   static/test_concepts.cpp)
 target_link_libraries(gouge-tests PRIVATE gouge::gouge gouge_project_options Catch2::Catch2)
+target_include_directories(gouge-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # support/
 target_compile_definitions(gouge-tests PRIVATE GOUGE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 catch_discover_tests(gouge-tests)
 

@@ -13,7 +13,7 @@
 #include "gouge/analysis/stress.hpp"
 #include "gouge/broadphase/all_pairs.hpp"
 #include "gouge/broadphase/grid.hpp"
-#include "gouge/collide/contact_frame.hpp"
+#include "gouge/collide/contact_manifold.hpp"
 #include "gouge/collide/disk_disk.hpp"
 #include "gouge/collide/wall.hpp"
 #include "gouge/core/error.hpp"

@@ -12,29 +12,18 @@
 #include "gouge/law/rough_wall.hpp"
 #include "gouge/scene/packing.hpp"
 #include "gouge/scene/size_distribution.hpp"
+#include "support/hand_contacts.hpp"
 
 using namespace gouge;
 
-namespace {
-ContactRow<2> row(std::uint32_t i, std::uint32_t j, double nx, double ny, double rn, double rt) {
-    ContactRow<2> r;
-    r.i = i;
-    r.j = j;
-    r.nx = nx;
-    r.ny = ny;
-    r.R = {rn, rt};
-    return r;
-}
-}  // namespace
+using test::add_hand_pair;
 
 TEST_CASE("Stress of a hand-made configuration equals the hand-computed tensor", "[analysis]") {
     ContactGroup<Coulomb> g;
     // n = (1, 0), t = (0, 1): f = (2, 0.5)/h, l = (1, 0)
-    g.rows.push_back(row(0, 1, 1.0, 0.0, 2.0, 0.5));
-    g.branch.push_back({1.0, 0.0});
+    add_hand_pair(g, 0, 1, {1.0, 0.0}, {1.0, 0.0}, {{2.0, 0.5}});
     // n = (0, 1), t = (−1, 0): f = (−1, 3)/h, l = (0, 2)
-    g.rows.push_back(row(1, 2, 0.0, 1.0, 3.0, 1.0));
-    g.branch.push_back({0.0, 2.0});
+    add_hand_pair(g, 1, 2, {0.0, 1.0}, {0.0, 2.0}, {{3.0, 1.0}});
     const double h = 0.5, V = 4.0;
     const Tensor2 s = stress_tensor(h, V, g);
     // (1/V)(1/h)[(2,0.5)⊗(1,0) + (−1,3)⊗(0,2)] = [[1, −1], [0.25, 3]]
@@ -63,14 +52,10 @@ TEST_CASE("Coordination and floating particles (recursive removal)", "[analysis]
     // a triangle 0-1-2 carrying force, a chain 2-3-4 hanging off it, 5 alone, 6 on a wall with one contact to 0
     ContactGroup<Coulomb> pairs;
     for (auto [i, j] : std::vector<std::pair<int, int>>{{0, 1}, {1, 2}, {0, 2}, {2, 3}, {3, 4}, {0, 6}})
-        pairs.rows.push_back(row(i, j, 1, 0, 1.0, 0.0));
-    pairs.rows.push_back(row(4, 5, 1, 0, 0.0, 0.0));  // no force: not a contact
+        add_hand_pair(pairs, i, j, {1.0, 0.0}, {1.0, 0.0}, {{1.0, 0.0}});
+    add_hand_pair(pairs, 4, 5, {1.0, 0.0}, {1.0, 0.0}, {{0.0, 0.0}});  // no force: not a contact
     ContactGroup<RoughWall> walls;
-    ContactRow<3> w;
-    w.i = 6;
-    w.j = 7;
-    w.R = {1.0, 0.0, 0.0};
-    walls.rows.push_back(w);
+    add_hand_pair(walls, 6, 7, {0.0, 1.0}, {0.0, 1.0}, {{1.0, 0.0, 0.0}});
     const auto z = coordination(7, pairs, walls);
     CHECK(z.z == Approx(2.0 * 6 / 7));
     // 4 has one contact -> floats, then 3 -> floats; 5 floats; 0,1,2,6 stay (6: wall + 0)

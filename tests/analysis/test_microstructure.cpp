@@ -12,6 +12,7 @@
 #include "gouge/io/svg_network.hpp"
 #include "gouge/law/coulomb.hpp"
 #include "gouge/law/rough_wall.hpp"
+#include "support/hand_contacts.hpp"
 
 using namespace gouge;
 
@@ -114,17 +115,10 @@ TEST_CASE("First-order anisotropies of a hand-computed set of four contacts", "[
 
 TEST_CASE("Side-side pairs count once in the pair forces, with their resultant", "[analysis]") {
     ContactGroup<Coulomb> g;
-    auto row = [](std::uint32_t i, std::uint32_t j, double rn, double rt) {
-        ContactRow<2> r;
-        r.i = i;
-        r.j = j;
-        r.nx = 0.0;
-        r.ny = 1.0;
-        r.R = {rn, rt};
-        return r;
-    };
-    g.rows = {row(0, 1, 1.0, 0.2), row(0, 1, 3.0, -0.1), row(1, 2, 0.0, 0.0), row(2, 3, 2.0, 0.5)};
-    g.branch.assign(g.rows.size(), Vec2{0.0, 1.0});
+    const Vec2 n{0.0, 1.0};
+    test::add_hand_pair(g, 0, 1, n, n, {{1.0, 0.2}, {3.0, -0.1}});  // one side–side pair, two points
+    test::add_hand_pair(g, 1, 2, n, n, {{0.0, 0.0}});
+    test::add_hand_pair(g, 2, 3, n, n, {{2.0, 0.5}});
     const auto f = pair_forces(g, 0.5);
     REQUIRE(f.size() == 2);
     CHECK(f[0].fn == Approx(8.0));
@@ -206,25 +200,17 @@ TEST_CASE("Floating particles: Boost.Graph's 2-core equals recursive peeling", "
             std::uint32_t a = rng() % n, b = rng() % n;
             if (a == b) continue;
             if (a > b) std::swap(a, b);
-            ContactRow<2> r;
-            r.i = a;
-            r.j = b;
-            r.R = {(rng() % 4 == 0) ? 0.0 : 1.0, 0.0};
-            pairs.rows.push_back(r);
-            if (r.R[0] > 0.0) all.emplace_back(a, b);
+            const double rn = (rng() % 4 == 0) ? 0.0 : 1.0;
+            test::add_hand_pair(pairs, a, b, {0.0, 1.0}, {0.0, 1.0}, {{rn, 0.0}});
+            if (rn > 0.0) all.emplace_back(a, b);
         }
-        std::sort(pairs.rows.begin(), pairs.rows.end(),
-                  [](const auto& x, const auto& y) { return std::tie(x.i, x.j) < std::tie(y.i, y.j); });
         // walls: bodies n and n+1, made of a triangle with a ground vertex in the oracle
         ContactGroup<RoughWall> walls;
         for (std::uint32_t i = 0; i < n; ++i) {
             if (rng() % 6 != 0) continue;
-            ContactRow<3> w;
-            w.i = i;
-            w.j = n + static_cast<std::uint32_t>(rng() % 2);
-            w.R = {1.0, 0.0, 0.0};
-            walls.rows.push_back(w);
-            all.emplace_back(i, w.j);
+            const std::uint32_t wall = n + static_cast<std::uint32_t>(rng() % 2);
+            test::add_hand_pair(walls, i, wall, {0.0, 1.0}, {0.0, 1.0}, {{1.0, 0.0, 0.0}});
+            all.emplace_back(i, wall);
         }
         all.emplace_back(n, n + 2);
         all.emplace_back(n + 1, n + 2);
@@ -244,12 +230,7 @@ TEST_CASE("Network picture: one segment per force-bearing pair, two across the b
     sys.add_wall(HorizontalWall{6.0, -1.0, 0.0});
     ContactGroup<Coulomb> pairs;
     auto add = [&](std::uint32_t i, std::uint32_t j, double rn) {
-        ContactRow<2> r;
-        r.i = i;
-        r.j = j;
-        r.R = {rn, 0.0};
-        pairs.rows.push_back(r);
-        pairs.branch.push_back(Vec2::Zero());
+        test::add_hand_pair(pairs, i, j, {0.0, 1.0}, Vec2::Zero(), {{rn, 0.0}});
     };
     add(0, 1, 1.0);
     add(0, 2, 2.0);  // across x = 0

@@ -58,10 +58,10 @@ TEST_CASE("Periodic box: wrap and minimum image", "[core]") {
 }
 
 TEST_CASE("Disk-disk frame: normal, gap, levers and branch", "[collide]") {
-    FramePair fp;
+    ContactManifold fp;
     collide(Disk{0.5}, Pose{{1.0, 2.0}, 0.0}, Disk{0.3}, Pose{{1.0 - 0.6, 2.0 + 0.8}, 0.0}, 0.3, fp);
     REQUIRE(fp.count == 1);
-    const auto& f = fp.frame[0];
+    const auto& f = fp.point[0];
     CHECK(f.normal.x() == Approx(0.6));
     CHECK(f.normal.y() == Approx(-0.8));
     CHECK(f.gap == Approx(1.0 - 0.8));
@@ -69,20 +69,20 @@ TEST_CASE("Disk-disk frame: normal, gap, levers and branch", "[collide]") {
     // the contact point is the same seen from both centres
     const Vec2 ci = Vec2(1.0, 2.0) + f.lever_i, cj = Vec2(0.4, 2.8) + f.lever_j;
     CHECK((ci - cj).norm() < 1e-14);
-    FramePair none;
+    ContactManifold none;
     collide(Disk{0.5}, Pose{{0.0, 0.0}, 0.0}, Disk{0.5}, Pose{{1.2, 0.0}, 0.0}, 0.1, none);
     CHECK(none.count == 0);
 }
 
 TEST_CASE("Disk-wall frames: both facings", "[collide]") {
-    FramePair fp;
+    ContactManifold fp;
     collide(Disk{0.5}, Pose{{3.0, 0.51}, 0.0}, HorizontalWall{0.0, 1.0, 0.0}, 0.02, fp);
     collide(Disk{0.5}, Pose{{3.0, 9.55}, 0.0}, HorizontalWall{10.0, -1.0, 0.0}, 0.02, fp);
     REQUIRE(fp.count == 2);
-    CHECK(fp.frame[0].gap == Approx(0.01));
-    CHECK(fp.frame[0].normal.y() == 1.0);
-    CHECK(fp.frame[0].branch.y() == Approx(0.505));
-    CHECK(fp.frame[0].rolling_arm == Approx(1.02));
-    CHECK(fp.frame[1].gap == Approx(0.05 - 0.1));
-    CHECK(fp.frame[1].normal.y() == -1.0);
+    CHECK(fp.point[0].gap == Approx(0.01));
+    CHECK(fp.point[0].normal.y() == 1.0);
+    CHECK(fp.point[0].branch.y() == Approx(0.505));
+    CHECK(fp.point[0].rolling_arm == Approx(1.02));
+    CHECK(fp.point[1].gap == Approx(0.05 - 0.1));
+    CHECK(fp.point[1].normal.y() == -1.0);
 }

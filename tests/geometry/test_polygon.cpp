@@ -69,7 +69,7 @@ void check_pairs(std::uint64_t seed, int trials, Tally& tally) {
             double dist = (a.radius + b.radius) * (kind == 2 ? 0.7 + 0.35 * u(rng) : 0.3 + 0.8 * u(rng));
             pb = Pose{pa.x + dist * Vec2(std::cos(dir), std::sin(dir)), 2 * std::numbers::pi * u(rng)};
         }
-        FramePair fp;
+        ContactManifold fp;
         const double alert = 0.1 * (a.radius + b.radius);
         collide(a, pa, b, pb, alert, fp);
         const BPolygon A = to_boost(a, pa), B = to_boost(b, pb);
@@ -84,7 +84,7 @@ void check_pairs(std::uint64_t seed, int trials, Tally& tally) {
         REQUIRE(fp.count >= 1);
         double min_gap = INFINITY;
         for (int k = 0; k < fp.count; ++k) {
-            const auto& f = fp.frame[k];
+            const auto& f = fp.point[k];
             min_gap = std::min(min_gap, f.gap);
             CHECK(std::abs(f.normal.norm() - 1.0) < 1e-12);
             // witness points: c + g/2 n on a's boundary (a is body i), c − g/2 n on b's
@@ -154,7 +154,7 @@ TEST_CASE("Regular polygons with many sides approach the disk", "[shape][polygon
         const double dist = (a.radius + b.radius) * (0.97 + 0.05 * u(rng));
         const Pose pa{{0, 0}, 2 * std::numbers::pi * u(rng)};
         const Pose pb{dist * Vec2(std::cos(dir), std::sin(dir)), 2 * std::numbers::pi * u(rng)};
-        FramePair fp, fd;
+        ContactManifold fp, fd;
         collide(a, pa, b, pb, 1.0, fp);
         collide(Disk{a.radius}, pa, Disk{b.radius}, pb, 1.0, fd);
         REQUIRE(fp.count >= 1);
@@ -162,29 +162,29 @@ TEST_CASE("Regular polygons with many sides approach the disk", "[shape][polygon
         double gap = INFINITY;
         Vec2 n(0, 0);
         for (int k = 0; k < fp.count; ++k) {
-            gap = std::min(gap, fp.frame[k].gap);
-            n += fp.frame[k].normal;
+            gap = std::min(gap, fp.point[k].gap);
+            n += fp.point[k].normal;
         }
         n.normalize();
         const double scale = (a.radius + b.radius) * deviation;
-        CHECK(gap >= fd.frame[0].gap - 1e-12);  // inscribed in the disks
-        CHECK(gap <= fd.frame[0].gap + 1.01 * scale);
-        CHECK(n.dot(fd.frame[0].normal) > std::cos(2.0 * std::numbers::pi / 60));
+        CHECK(gap >= fd.point[0].gap - 1e-12);  // inscribed in the disks
+        CHECK(gap <= fd.point[0].gap + 1.01 * scale);
+        CHECK(n.dot(fd.point[0].normal) > std::cos(2.0 * std::numbers::pi / 60));
     }
 }
 
 TEST_CASE("Polygon against a wall: one vertex or a resting side's two", "[collide][polygon]") {
-    FramePair fp;
+    ContactManifold fp;
     const RegularPolygon<4> sq{std::sqrt(0.5)};  // unit square
     collide(sq, Pose{{0.0, 0.5}, std::numbers::pi / 4}, HorizontalWall{0.0, 1.0, 0.0}, 0.02, fp);
     REQUIRE(fp.count == 2);
-    CHECK(fp.frame[0].gap == Approx(0.0).margin(1e-12));
-    CHECK(fp.frame[1].gap == Approx(0.0).margin(1e-12));
-    CHECK(std::abs(fp.frame[0].lever_i.x() - fp.frame[1].lever_i.x()) == Approx(1.0));
-    FramePair tilted;
+    CHECK(fp.point[0].gap == Approx(0.0).margin(1e-12));
+    CHECK(fp.point[1].gap == Approx(0.0).margin(1e-12));
+    CHECK(std::abs(fp.point[0].lever_i.x() - fp.point[1].lever_i.x()) == Approx(1.0));
+    ContactManifold tilted;
     collide(sq, Pose{{0.0, 0.72}, 0.0}, HorizontalWall{0.0, 1.0, 0.0}, 0.02, tilted);  // on a corner
     REQUIRE(tilted.count == 1);
-    CHECK(tilted.frame[0].gap == Approx(0.72 - std::sqrt(0.5)));
+    CHECK(tilted.point[0].gap == Approx(0.72 - std::sqrt(0.5)));
 }
 
 namespace {

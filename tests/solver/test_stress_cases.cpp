@@ -89,28 +89,28 @@ TEST_CASE("Nearly parallel sides: two points with finite frames for tilts down t
     const RegularPolygon<4> sq{std::sqrt(0.5)};
     for (double tilt : {1e-3, 1e-6, 1e-9, 1e-12, 0.0}) {
         INFO("tilt " << tilt);
-        FramePair fp;
+        ContactManifold fp;
         collide(sq, Pose{{0.0, 0.0}, std::numbers::pi / 4}, sq, Pose{{0.3, 1.0 - 1e-4}, std::numbers::pi / 4 + tilt},
                 0.05, fp);
         REQUIRE(fp.count == 2);
         for (int k = 0; k < 2; ++k) {
-            CHECK(std::isfinite(fp.frame[k].gap));
-            CHECK(fp.frame[k].normal.norm() == Approx(1.0));
-            CHECK(std::abs(fp.frame[k].normal.y()) == Approx(1.0).margin(1e-3));
+            CHECK(std::isfinite(fp.point[k].gap));
+            CHECK(fp.point[k].normal.norm() == Approx(1.0));
+            CHECK(std::abs(fp.point[k].normal.y()) == Approx(1.0).margin(1e-3));
         }
     }
 }
 
 TEST_CASE("Coincident centres: finite unit normals, and a step that does not produce NaN", "[geometry][stress]") {
-    FramePair fd;
+    ContactManifold fd;
     collide(Disk{0.5}, Pose{{1.0, 1.0}, 0.0}, Disk{0.3}, Pose{{1.0, 1.0}, 0.0}, 0.01, fd);
     REQUIRE(fd.count == 1);
-    CHECK(fd.frame[0].normal.norm() == Approx(1.0));
-    CHECK(fd.frame[0].gap == Approx(-0.8));
-    FramePair fp;
+    CHECK(fd.point[0].normal.norm() == Approx(1.0));
+    CHECK(fd.point[0].gap == Approx(-0.8));
+    ContactManifold fp;
     collide(RegularPolygon<6>{0.5}, Pose{{1.0, 1.0}, 0.2}, RegularPolygon<3>{0.4}, Pose{{1.0, 1.0}, 1.0}, 0.01, fp);
     REQUIRE(fp.count >= 1);
-    for (int k = 0; k < fp.count; ++k) CHECK(fp.frame[k].normal.norm() == Approx(1.0));
+    for (int k = 0; k < fp.count; ++k) CHECK(fp.point[k].normal.norm() == Approx(1.0));
     // two coincident disks on a floor: pushed apart (g/h), everything stays finite
     System<Disk> sys;
     sys.add_particle(Disk{0.5}, Pose{{0.0, 0.5}, 0.0});

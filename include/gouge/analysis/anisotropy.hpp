@@ -1,6 +1,6 @@
 #pragma once
 // Fabric and force anisotropies (Rothenburg & Bathurst 1989; Radjai et al.
-// 1998; physics.md §6): the lowest Fourier modes of the contact orientations
+// 1998; docs/method.md, "What is measured"): the lowest Fourier modes of the contact orientations
 // P(θ), the mean normal force ⟨f_n⟩(θ) and the mean tangential force ⟨f_t⟩(θ),
 //   P(θ)      = (1/π) [1 + a_c cos 2(θ − θ_c)],
 //   ⟨f_n⟩(θ)  = f₀ [1 + a_n cos 2(θ − θ_n)],

@@ -1,6 +1,6 @@
 #pragma once
 // Coordination number z = 2 N_c / N_p over force-bearing contacts (r_n > 0),
-// with and without floating particles (physics.md §6). A particle floats when
+// with and without floating particles (docs/method.md, "What is measured"). A particle floats when
 // it has fewer than two force-bearing contacts once the floating particles
 // are removed, recursively: the force-bearing network is the 2-core of the
 // contact graph (Seidman 1983), computed with Boost.Graph's core_numbers
@@ -30,18 +30,16 @@ struct Coordination {
 /// An undirected edge of the contact graph.
 using ContactEdge = std::pair<std::uint32_t, std::uint32_t>;
 
-/// Force-bearing pairs (r_n > 0), each pair once: points of one pair are
-/// adjacent in the group, as the narrow phase emits them.
+/// Force-bearing pairs (a point with r_n > 0), one edge per manifold, in the
+/// manifolds' order whatever the rows' order.
 template <ContactLaw P>
 std::vector<ContactEdge> force_bearing_pairs(const ContactGroup<P>& pairs) {
+    std::vector<char> bearing(pairs.manifolds.size(), 0);
+    for (std::size_t c = 0; c < pairs.size(); ++c)
+        if (pairs.rows[c].R[0] > 0.0) bearing[pairs.manifold[c]] = 1;
     std::vector<ContactEdge> edge;
-    for (std::size_t c = 0; c < pairs.size(); ++c) {
-        const auto& r = pairs.rows[c];
-        const bool same_pair = c > 0 && pairs.rows[c - 1].i == r.i && pairs.rows[c - 1].j == r.j;
-        if (!(r.R[0] > 0.0)) continue;
-        if (same_pair && !edge.empty() && edge.back() == ContactEdge(r.i, r.j)) continue;
-        edge.emplace_back(r.i, r.j);
-    }
+    for (std::size_t m = 0; m < bearing.size(); ++m)
+        if (bearing[m]) edge.emplace_back(pairs.manifolds[m].point[0].i, pairs.manifolds[m].point[0].j);
     return edge;
 }
 

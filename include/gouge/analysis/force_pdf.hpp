@@ -1,7 +1,7 @@
 #pragma once
 // Probability density of the normalised normal forces x = f_n/⟨f_n⟩ (each
 // snapshot normalised by its own mean over the force-bearing contacts) and its
-// two regimes (Radjai et al., PRL 77, 1996; physics.md §6):
+// two regimes (Radjai et al., PRL 77, 1996; docs/method.md, "What is measured"):
 //   P(x) ∝ x^(−α)        below the mean (a power law),
 //   P(x) ∝ e^(β(1 − x))  above it (an exponential).
 // α is the slope of ln P against ln x over logarithmic classes of

@@ -1,6 +1,6 @@
 #pragma once
 // Granular stress from the contact forces (Christoffersen, Mehrabadi &
-// Nemat-Nasser 1981; Radjai 1998; physics.md §6):
+// Nemat-Nasser 1981; Radjai 1998; docs/method.md, "What is measured"):
 //   σ_ij = (1/V) Σ_c f_i^c ℓ_j^c,
 // f^c = impulse / h on body i, ℓ^c the branch vector (j to i, minimum image);
 // a wall contact's "branch" is the lever from the contact point to the

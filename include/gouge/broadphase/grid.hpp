@@ -1,6 +1,6 @@
 #pragma once
 // Broad phase: a uniform cell grid over the bodies' bounding circles, periodic
-// in x (physics.md §5). Cells are at least as wide as the largest bounding
+// in x (docs/method.md, "The shear cell"). Cells are at least as wide as the largest bounding
 // diameter plus the alert distance, so a pair that can touch lies in the same
 // or in adjacent cells; each pair is visited once through a half stencil.
 #include <algorithm>

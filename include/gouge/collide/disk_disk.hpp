@@ -2,7 +2,7 @@
 // Narrow phase, disk against disk: one point on the line of centres.
 #include <cmath>
 
-#include "gouge/collide/contact_frame.hpp"
+#include "gouge/collide/contact_manifold.hpp"
 #include "gouge/shape/disk.hpp"
 
 namespace gouge {
@@ -11,7 +11,7 @@ namespace gouge {
 /// relative to a) whose gap is below `alert`. The contact point is the middle
 /// of the gap; coincident centres get the normal +y.
 inline void collide(const Disk& a, const Pose& pa, const Disk& b, const Pose& pb, double alert,
-                    FramePair& out) {
+                    ContactManifold& out) {
     const Vec2 l = pa.x - pb.x;
     const double d2 = l.squaredNorm();
     const double reach = a.radius + b.radius + alert;

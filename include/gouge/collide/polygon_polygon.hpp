@@ -1,5 +1,5 @@
 #pragma once
-// Narrow phase between regular polygons (physics.md §2), and of a polygon
+// Narrow phase between regular polygons (docs/method.md, "Contacts"), and of a polygon
 // against a wall.
 //
 // 1. Separating axes: for every side of either polygon, the separation of the
@@ -22,7 +22,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "gouge/collide/contact_frame.hpp"
+#include "gouge/collide/contact_manifold.hpp"
 #include "gouge/collide/wall.hpp"
 #include "gouge/shape/regular_polygon.hpp"
 
@@ -140,7 +140,7 @@ double exact_distance(const PolygonFrame<NP>& P, const PolygonFrame<NQ>& Q, cons
 /// incident; `flip` when P is body j. Normals point from j to i.
 template <int NP, int NQ>
 void clip_and_emit(const PolygonFrame<NP>& P, const PolygonFrame<NQ>& Q, int k, double s, bool flip, double alert,
-                   FramePair& out) {
+                   ContactManifold& out) {
     const Vec2 nref = P.n[k];
     const Vec2 p1 = P.v[k], p2 = P.v[P.wrap(k + 1)];
     const int m = Q.side_facing(-nref);
@@ -220,7 +220,7 @@ void clip_and_emit(const PolygonFrame<NP>& P, const PolygonFrame<NQ>& Q, int k, 
 /// relative to a) closer than `alert`: 0, 1 (vertex–side) or 2 (side–side).
 template <int NA, int NB>
 void collide(const RegularPolygon<NA>& a, const Pose& pa, const RegularPolygon<NB>& b, const Pose& pb, double alert,
-             FramePair& out) {
+             ContactManifold& out) {
     const detail::PolygonFrame<NA> A(a, pa);
     const detail::PolygonFrame<NB> B(b, pb);
     const auto [sa, ka] = detail::max_separation(A, B);
@@ -239,7 +239,7 @@ void collide(const RegularPolygon<NA>& a, const Pose& pa, const RegularPolygon<N
 /// Frames of polygon a at pa against wall w: the vertices of the side facing
 /// the wall that are closer than `alert` (two when a side rests on it).
 template <int N>
-void collide(const RegularPolygon<N>& a, const Pose& pa, const HorizontalWall& w, double alert, FramePair& out) {
+void collide(const RegularPolygon<N>& a, const Pose& pa, const HorizontalWall& w, double alert, ContactManifold& out) {
     const Vec2 n(0.0, w.facing);  // from the wall to the particle
     const int k = RegularPolygon<N>::side_facing(pa, -n);
     for (int c = 0; c < 2; ++c) {

@@ -1,7 +1,7 @@
 #pragma once
-// Narrow phase against a rigid straight wall parallel to x (physics.md §5):
+// Narrow phase against a rigid straight wall parallel to x (docs/method.md, "The shear cell"):
 // the bottom wall faces +y, the top wall faces −y.
-#include "gouge/collide/contact_frame.hpp"
+#include "gouge/collide/contact_manifold.hpp"
 #include "gouge/shape/disk.hpp"
 
 namespace gouge {
@@ -18,7 +18,7 @@ struct HorizontalWall {
 /// from the contact point to the disk's centre; the rolling arm is the distance
 /// to the disk's mirror image, 2(R + g), the diameter at contact (as in Fig. 1
 /// of the study, where the branch length of a disk on a plane is its diameter).
-inline void collide(const Disk& a, const Pose& pa, const HorizontalWall& w, double alert, FramePair& out) {
+inline void collide(const Disk& a, const Pose& pa, const HorizontalWall& w, double alert, ContactManifold& out) {
     const double gap = w.facing * (pa.x.y() - w.y) - a.radius;
     if (gap >= alert) return;
     ContactFrame f;

@@ -1,5 +1,5 @@
 #pragma once
-// A domain periodic in x with period `width` (physics.md §5); y is not periodic.
+// A domain periodic in x with period `width` (docs/method.md, "The shear cell"); y is not periodic.
 #include <cmath>
 #include <limits>
 

@@ -10,7 +10,7 @@ using Vec2 = Eigen::Matrix<double, 2, 1>;
 /// The scalar 2D cross product a × b = a_x b_y − a_y b_x (the z component).
 inline double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
 
-/// a rotated by +90°: the tangent t = (−n_y, n_x) of physics.md §2.
+/// a rotated by +90°: the tangent t = (−n_y, n_x) of docs/method.md, "Contacts".
 inline Vec2 perp(const Vec2& a) { return {-a.y(), a.x()}; }
 
 /// Position and orientation of a rigid body.

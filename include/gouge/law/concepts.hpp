@@ -1,5 +1,5 @@
 #pragma once
-// What the NSCD solver needs of a contact law (architecture.md, "Policies").
+// What the NSCD solver needs of a contact law (docs/architecture.md, "Policies").
 #include <concepts>
 
 #include "gouge/law/local_problem.hpp"

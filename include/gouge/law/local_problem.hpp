@@ -1,5 +1,5 @@
 #pragma once
-// The local problem of one contact (physics.md §3): U = b + W R, with
+// The local problem of one contact (docs/method.md, "Contact laws"): U = b + W R, with
 // R = (r_n, r_t[, m]) the local impulses, U = (ũ_n, u_t[, w]) the local
 // velocities, b the "free" local velocity (all other impulses fixed) and W the
 // contact's symmetric positive definite Delassus block.

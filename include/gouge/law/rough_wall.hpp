@@ -1,5 +1,5 @@
 #pragma once
-// The rough-wall law of the study's cell (physics.md §5): a particle touching
+// The rough-wall law of the study's cell (docs/method.md, "The shear cell"): a particle touching
 // a wall can neither slide nor roll on it. Unilateral in the normal direction,
 // and while r_n > 0 the tangential and rotational velocities are zero with
 // unbounded r_t and m (Coulomb and rolling friction with μ_s = μ_r = ∞).

@@ -1,5 +1,5 @@
 #pragma once
-// The simple-shear cell of the study (physics.md §5): periodic in x, a fixed
+// The simple-shear cell of the study (docs/method.md, "The shear cell"): periodic in x, a fixed
 // rough bottom wall, a rough top wall driven at constant horizontal velocity V
 // and loaded by a constant confining force σ_n L (its height is a degree of
 // freedom with mass M). Rough walls: particle–wall contacts obey a rolling

@@ -1,6 +1,6 @@
 #pragma once
 // Diameters "uniformly distributed by volume fraction" in [d_min, d_max]
-// (physics.md §1): in 2D every diameter class holds the same total area, so the
+// (docs/method.md, "Bodies"): in 2D every diameter class holds the same total area, so the
 // number density is ∝ d⁻²; inverse-CDF sampling gives
 //   d = 1 / (1/d_min − u (1/d_min − 1/d_max)),  u uniform in [0, 1).
 #include <cmath>

@@ -1,5 +1,5 @@
 #pragma once
-// What the solver needs of a shape (architecture.md, "Policies").
+// What the solver needs of a shape (docs/architecture.md, "Policies").
 #include <concepts>
 
 namespace gouge {

@@ -1,5 +1,5 @@
 #pragma once
-// The disk shape policy (physics.md §1): area πR², I = mR²/2.
+// The disk shape policy (docs/method.md, "Bodies"): area πR², I = mR²/2.
 #include <algorithm>
 #include <cmath>
 #include <numbers>

@@ -1,5 +1,5 @@
 #pragma once
-// The regular polygon shape policy (physics.md §1): N sides, circumradius R
+// The regular polygon shape policy (docs/method.md, "Bodies"): N sides, circumradius R
 // (the size distributions draw the circumscribed diameter d = 2R), vertices
 // at angles θ + 2πk/N. Area (N/2) R² sin(2π/N), I = (m R²/6)(1 + 2 cos²(π/N)).
 #include <cmath>

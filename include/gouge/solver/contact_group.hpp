@@ -1,15 +1,20 @@
 #pragma once
-// The contacts of one law: per contact its frame reduced to what the NLGS
-// needs (normal, lever-arm cross products, Delassus block, gap term,
-// coefficients, impulses), plus cold data for the analysis (branch vectors,
-// keys). Built from contact frames once per step; warm-started from the
-// previous step's impulses of persistent contacts (same key).
+// The contacts of one law: per contact point a row, its frame reduced to what
+// the NLGS needs (normal, lever-arm cross products, Delassus block, gap term,
+// coefficients, impulses), plus cold data (branch vectors, gaps, keys, the
+// row's manifold) and the manifolds themselves, one per touching pair. Built
+// from the narrow phase's manifolds once per step; warm-started from the
+// previous step's impulses of persistent contacts (same key). The rows may be
+// put in any order (permute): what is counted per pair reads the manifolds.
 #include <algorithm>
 #include <cstdint>
+#include <span>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
-#include "gouge/collide/contact_frame.hpp"
+#include "gouge/collide/contact_manifold.hpp"
+#include "gouge/core/error.hpp"
 #include "gouge/law/concepts.hpp"
 #include "gouge/solver/system.hpp"
 
@@ -41,11 +46,13 @@ struct ContactGroup {
     using law_type = L;                      ///< the contact law
     static constexpr int dofs = L::dofs;     ///< unknowns per contact
     std::vector<ContactRow<L::dofs>> rows;   ///< hot data, in sweep order
-    std::vector<Vec2> branch;                ///< branch vectors ℓ
-    std::vector<double> gap;                 ///< gaps at the predicted configuration
-    std::vector<std::uint64_t> key;          ///< contact identities
+    std::vector<Vec2> branch;                ///< per row: branch vector ℓ
+    std::vector<double> gap;                 ///< per row: gap at the predicted configuration
+    std::vector<std::uint64_t> key;          ///< per row: contact identity
+    std::vector<std::uint32_t> manifold;     ///< per row: index of its manifold
+    std::vector<ContactManifold> manifolds;  ///< the touching pairs, as the narrow phase found them
 
-    /// Number of contacts.
+    /// Number of contact points (rows).
     [[nodiscard]] std::size_t size() const { return rows.size(); }
     /// Removes every contact.
     void clear() {
@@ -53,15 +60,66 @@ struct ContactGroup {
         branch.clear();
         gap.clear();
         key.clear();
+        manifold.clear();
+        manifolds.clear();
     }
 
-    /// Appends the contact of `f` under `law`; `h` the time step; the gap term
-    /// is g/h for a gap g ≥ 0 and β g/h for an overlap, β = `overlap_correction`
-    /// (0: max(g, 0)/h, overlaps are left alone; 1: g/h, they are removed in
-    /// one step; in between, a fraction β per step, as Baumgarte's
-    /// stabilisation does).
-    void add(const ContactFrame& f, const L& law, const std::vector<BodyMotion>& motion, double h,
-             double overlap_correction) {
+    /// The rows of every manifold, in the manifolds' order, under `law`; `h`
+    /// the time step; the gap term is g/h for a gap g ≥ 0 and β g/h for an
+    /// overlap, β = `overlap_correction` (0: max(g, 0)/h, overlaps are left
+    /// alone; 1: g/h, they are removed in one step; in between, a fraction β
+    /// per step, as Baumgarte's stabilisation does).
+    void build_rows(const L& law, const std::vector<BodyMotion>& motion, double h, double overlap_correction) {
+        rows.clear();
+        branch.clear();
+        gap.clear();
+        key.clear();
+        manifold.clear();
+        for (std::size_t id = 0; id < manifolds.size(); ++id) {
+            const ContactManifold& m = manifolds[id];
+            for (int k = 0; k < m.count; ++k) {
+                add_row(m.point[k], law, motion, h, overlap_correction);
+                manifold.push_back(static_cast<std::uint32_t>(id));
+            }
+        }
+    }
+
+    /// Appends the contacts of `other` (its manifolds after this group's).
+    void append(const ContactGroup& other) {
+        const auto offset = static_cast<std::uint32_t>(manifolds.size());
+        rows.insert(rows.end(), other.rows.begin(), other.rows.end());
+        branch.insert(branch.end(), other.branch.begin(), other.branch.end());
+        gap.insert(gap.end(), other.gap.begin(), other.gap.end());
+        key.insert(key.end(), other.key.begin(), other.key.end());
+        for (std::uint32_t m : other.manifold) manifold.push_back(m + offset);
+        manifolds.insert(manifolds.end(), other.manifolds.begin(), other.manifolds.end());
+    }
+
+    /// Puts the rows in the order `order` (row k becomes the old row
+    /// order[k]), with their cold data; the manifolds stay as they are.
+    void permute(std::span<const std::uint32_t> order) {
+        require(order.size() == rows.size(), "contacts: a permutation must name every row once");
+        std::vector<char> seen(rows.size(), 0);
+        for (std::uint32_t c : order) {
+            require(c < rows.size() && !seen[c], "contacts: a permutation must name every row once");
+            seen[c] = 1;
+        }
+        auto reorder = [&](auto& v) {
+            std::remove_cvref_t<decltype(v)> out;
+            out.reserve(v.size());
+            for (std::uint32_t c : order) out.push_back(v[c]);
+            v = std::move(out);
+        };
+        reorder(rows);
+        reorder(branch);
+        reorder(gap);
+        reorder(key);
+        reorder(manifold);
+    }
+
+private:
+    void add_row(const ContactFrame& f, const L& law, const std::vector<BodyMotion>& motion, double h,
+                 double overlap_correction) {
         ContactRow<L::dofs> r;
         r.i = f.i;
         r.j = f.j;
@@ -89,6 +147,8 @@ struct ContactGroup {
         gap.push_back(f.gap);
         key.push_back(contact_key(f.i, f.j, f.feature));
     }
+
+public:
 
     /// The impulses by contact key, sorted by key: all the next step's warm
     /// start needs of this one (24 or 32 bytes a contact, not the row's 128+).

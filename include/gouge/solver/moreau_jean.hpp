@@ -6,7 +6,7 @@
 //   Radjai & Richefeu, "Contact dynamics as a nonsmooth discrete element method",
 //   Mech. Mater. 41 (2009).
 //
-// One step of size h (physics.md §4):
+// One step of size h (docs/method.md, "Time stepping"):
 //   1. predicted configuration x_m = x + (1 − θ) h v; broad phase (CellGrid),
 //      narrow phase (collide overloads, found by ADL) → contact frames, each
 //      turned at once into a contact row (W block, gap term β g/h or g/h);
@@ -77,151 +77,27 @@ public:
         settings_.validate();
     }
 
-    /// Advances `sys` by one step and reports on it.
+    /// Advances `sys` by one step and reports on it: the stages below, in
+    /// order, each timed in the report under its own name.
     StepReport step(System<S>& sys) {
-        using clock = std::chrono::steady_clock;
-        auto seconds = [](clock::time_point a, clock::time_point b) {
-            return std::chrono::duration<double>(b - a).count();
-        };
         StepReport rep;
-        const double h = settings_.dt, th = settings_.theta;
-        const std::size_t n = sys.particle_count();
-        const auto t0 = clock::now();
-
-        // 1. predicted configuration and detection
-        old_ = sys.motion;
-        predicted_.resize(n);
-        centre_.resize(n);
-        bound_.resize(n);
-        for (std::size_t i = 0; i < n; ++i) {
-            const BodyMotion& m = sys.motion[i];
-            predicted_[i].x = sys.pose[i].x + (1.0 - th) * h * Vec2(m.vx, m.vy);
-            predicted_[i].theta = sys.pose[i].theta + (1.0 - th) * h * m.w;
-            centre_[i] = predicted_[i].x;
-            bound_[i] = sys.shape[i].bounding_radius();
-        }
-        pairs_.impulses_by_key(previous_pairs_);
-        walls_.impulses_by_key(previous_walls_);
-        pairs_.clear();
-        walls_.clear();
-        images_.clear();
-        // the narrow phase's frames go straight into contact rows (no frame array is kept)
-        const double beta = settings_.restore_penetration ? 1.0 : settings_.overlap_correction;
-        std::size_t side_side = 0;
-        const LeesEdwards* le = sys.lees_edwards ? &*sys.lees_edwards : nullptr;
-        if (le) add_images_above(sys, *le, n);
-        grid_.build(centre_, bound_, sys.box, settings_.alert);
-        grid_.for_each_pair([&](std::uint32_t i, std::uint32_t j, const Vec2& d) {
-            if (j < n) {
-                side_side += add_pair_contacts(pairs_, sys, i, j, d, h, beta) == 2;
-            } else if (i < n) {  // j is an image above the cell: a contact across the sliding boundary
-                side_side += add_pair_contacts(images_, sys, i, image_of_[j - n], d, h, beta,
-                                               &sys.motion[le->body]) == 2;
-            }
-        });
-        for (std::size_t k = 0; k < sys.wall.size(); ++k) {
-            HorizontalWall w = sys.wall[k];
-            const std::uint32_t body = sys.wall_body(k);
-            w.y += (1.0 - th) * h * sys.motion[body].vy;
-            for (std::uint32_t i = 0; i < n; ++i) {
-                FramePair fp;
-                collide(sys.shape[i], predicted_[i], w, settings_.alert, fp);
-                for (int c = 0; c < fp.count; ++c) {
-                    ContactFrame f = fp.frame[c];
-                    f.i = i;
-                    f.j = body;
-                    walls_.add(f, wall_law_, sys.motion, h, beta);
-                }
-            }
-        }
-        const auto t1 = clock::now();
-
-        // 2. warm start
-        rep.persistent_contacts = pairs_.warm_start_from(previous_pairs_) + walls_.warm_start_from(previous_walls_) +
-                                  images_.warm_start_from(previous_pairs_);
-        rep.pair_contacts = pairs_.size() + images_.size();
-        rep.side_side_pairs = side_side;
-        rep.wall_contacts = walls_.size();
-        for (double g : pairs_.gap) rep.max_overlap = std::max(rep.max_overlap, -g);
-        for (double g : walls_.gap) rep.max_overlap = std::max(rep.max_overlap, -g);
-        for (double g : images_.gap) rep.max_overlap = std::max(rep.max_overlap, -g);
-        const auto t2 = clock::now();
-
-        // 3. free velocities, warm start
-        for (std::size_t i = 0; i < n; ++i) {
-            sys.motion[i].vx += h * sys.gravity.x();
-            sys.motion[i].vy += h * sys.gravity.y();
-        }
-        for (std::size_t k = 0; k < sys.wall.size(); ++k) {
-            BodyMotion& m = sys.motion[sys.wall_body(k)];
-            m.vy += h * m.imy * sys.wall_load[k].y();
-        }
-        apply_impulses(pairs_, std::span<BodyMotion>(sys.motion));
-        apply_impulses(walls_, std::span<BodyMotion>(sys.motion));
-        if (le) {
-            BodyMotion& m = sys.motion[le->body];
-            m.vy += h * m.imy * le->load;
-        }
-        ImageContacts<PairLaw> images{images_, le ? le->body : 0};
-        if (le) apply_impulses(images, std::span<BodyMotion>(sys.motion));
-
-        // 4. NLGS (a Lees–Edwards cell's on one thread: the parallel strips do not wrap in y yet)
-        if (le) {
-            rep.solve = nlgs(std::span<BodyMotion>(sys.motion), settings_.nlgs, pairs_, walls_, images);
-        } else if (settings_.threads > 1) {
-            if (!team_) team_ = std::make_shared<ThreadTeam>(settings_.threads);
-            double reach = 0.0;
-            for (double b : bound_) reach = std::max(reach, b);
-            const StripSchedule sched = strip_schedule(settings_.threads, std::span<const Pose>(predicted_),
-                                                       std::span<const BodyMotion>(sys.motion), sys.box,
-                                                       2.0 * reach + settings_.alert, pairs_, walls_);
-            rep.solve = sched.usable ? parallel_nlgs(*team_, sched, std::span<BodyMotion>(sys.motion), settings_.nlgs,
-                                                     pairs_, walls_)
-                                     : nlgs(std::span<BodyMotion>(sys.motion), settings_.nlgs, pairs_, walls_);
-        } else {
-            rep.solve = nlgs(std::span<BodyMotion>(sys.motion), settings_.nlgs, pairs_, walls_);
-        }
-        const auto t3 = clock::now();
-        rep.natural_map_error =
-            !settings_.compute_error ? NAN
-            : le                     ? natural_map_error(std::span<const BodyMotion>(sys.motion), pairs_, walls_, images)
-                                     : natural_map_error(std::span<const BodyMotion>(sys.motion), pairs_, walls_);
-        if (le) {  // the analysis and the next warm start read the image contacts as pairs
-            pairs_.rows.insert(pairs_.rows.end(), images_.rows.begin(), images_.rows.end());
-            pairs_.branch.insert(pairs_.branch.end(), images_.branch.begin(), images_.branch.end());
-            pairs_.gap.insert(pairs_.gap.end(), images_.gap.begin(), images_.gap.end());
-            pairs_.key.insert(pairs_.key.end(), images_.key.begin(), images_.key.end());
-        }
-        rep.natural_map_error_walls = settings_.compute_error
-                                          ? natural_map_error(std::span<const BodyMotion>(sys.motion), walls_)
-                                          : NAN;
-        for (const auto& r : pairs_.rows) rep.active_contacts += r.R[0] > 0.0;
-        for (const auto& r : walls_.rows) rep.active_contacts += r.R[0] > 0.0;
-
-        // 5. positions
-        for (std::size_t i = 0; i < n; ++i) {
-            const BodyMotion &m = sys.motion[i], &o = old_[i];
-            if (!std::isfinite(m.vx) || !std::isfinite(m.vy) || !std::isfinite(m.w))
-                throw Error("step: the velocity of particle " + std::to_string(i) +
-                            " is not finite: the solver diverged");
-            Pose& p = sys.pose[i];
-            p.x.x() = sys.box.wrap(p.x.x() + h * (th * m.vx + (1.0 - th) * o.vx));
-            p.x.y() += h * (th * m.vy + (1.0 - th) * o.vy);
-            p.theta += h * (th * m.w + (1.0 - th) * o.w);
-        }
-        for (std::size_t k = 0; k < sys.wall.size(); ++k) {
-            const std::uint32_t b = sys.wall_body(k);
-            const BodyMotion &m = sys.motion[b], &o = old_[b];
-            if (!std::isfinite(m.vy)) throw Error("step: the velocity of wall " + std::to_string(k) + " is not finite");
-            sys.wall[k].y += h * (th * m.vy + (1.0 - th) * o.vy);
-            sys.wall[k].shift += h * (th * m.vx + (1.0 - th) * o.vx);
-        }
-        if (le) slide_and_wrap(sys);
-        const auto t4 = clock::now();
-        rep.seconds_detect = seconds(t0, t1);
-        rep.seconds_build = seconds(t1, t2);
-        rep.seconds_solve = seconds(t2, t3);
-        rep.seconds_integrate = seconds(t3, t4);
+        StageClock clock;
+        detect(sys);
+        rep.seconds.detect = clock.lap();
+        build_rows(sys, rep);
+        rep.seconds.rows = clock.lap();
+        add_free_velocities(sys);
+        rep.seconds.free = clock.lap();
+        warm_start(sys, rep);
+        rep.seconds.warm_start = clock.lap();
+        solve(sys, rep);
+        rep.seconds.solve = clock.lap();
+        measure_error(sys, rep);
+        rep.seconds.error = clock.lap();
+        integrate(sys);
+        rep.seconds.integrate = clock.lap();
+        move_walls(sys);
+        rep.seconds.walls = clock.lap();
         return rep;
     }
 
@@ -239,17 +115,202 @@ public:
     /// contacts, for the warm start), written for a checkpoint.
     template <class Archive>
     void save_warm_start(Archive& a) const {
+        if (warm_start_loaded_) {  // restored and not stepped since
+            save_impulses(a, previous_pairs_);
+            save_impulses(a, previous_walls_);
+            return;
+        }
         save_group(a, pairs_);
         save_group(a, walls_);
     }
     /// Restores what save_warm_start wrote: the next step continues exactly.
     template <class Archive>
     void load_warm_start(Archive& a) {
-        load_group(a, pairs_);
-        load_group(a, walls_);
+        load_impulses(a, previous_pairs_);
+        load_impulses(a, previous_walls_);
+        pairs_.clear();
+        walls_.clear();
+        images_.clear();
+        warm_start_loaded_ = true;
     }
 
 private:
+    struct StageClock {
+        std::chrono::steady_clock::time_point last = std::chrono::steady_clock::now();
+        double lap() {
+            const auto now = std::chrono::steady_clock::now();
+            const double t = std::chrono::duration<double>(now - last).count();
+            last = now;
+            return t;
+        }
+    };
+    const LeesEdwards* lees_edwards(const System<S>& sys) const {
+        return sys.lees_edwards ? &*sys.lees_edwards : nullptr;
+    }
+
+    // Stage 1: the predicted configuration x_m = x + (1 − θ) h v, the broad
+    // phase (CellGrid) and the narrow phase (collide overloads, found by ADL):
+    // a manifold per touching pair, in its group.
+    void detect(System<S>& sys) {
+        const double h = settings_.dt, th = settings_.theta;
+        const std::size_t n = sys.particle_count();
+        old_ = sys.motion;
+        predicted_.resize(n);
+        centre_.resize(n);
+        bound_.resize(n);
+        for (std::size_t i = 0; i < n; ++i) {
+            const BodyMotion& m = sys.motion[i];
+            predicted_[i].x = sys.pose[i].x + (1.0 - th) * h * Vec2(m.vx, m.vy);
+            predicted_[i].theta = sys.pose[i].theta + (1.0 - th) * h * m.w;
+            centre_[i] = predicted_[i].x;
+            bound_[i] = sys.shape[i].bounding_radius();
+        }
+        if (!warm_start_loaded_) {
+            pairs_.impulses_by_key(previous_pairs_);
+            walls_.impulses_by_key(previous_walls_);
+        }
+        warm_start_loaded_ = false;
+        pairs_.clear();
+        walls_.clear();
+        images_.clear();
+        const LeesEdwards* le = lees_edwards(sys);
+        if (le) add_images_above(sys, *le, n);
+        grid_.build(centre_, bound_, sys.box, settings_.alert);
+        grid_.for_each_pair([&](std::uint32_t i, std::uint32_t j, const Vec2& d) {
+            if (j < n) {
+                add_pair_manifold(pairs_, sys, i, j, d);
+            } else if (i < n) {  // j is an image above the cell: a contact across the sliding boundary
+                add_pair_manifold(images_, sys, i, image_of_[j - n], d);
+            }
+        });
+        for (std::size_t k = 0; k < sys.wall.size(); ++k) {
+            HorizontalWall w = sys.wall[k];
+            const std::uint32_t body = sys.wall_body(k);
+            w.y += (1.0 - th) * h * sys.motion[body].vy;
+            for (std::uint32_t i = 0; i < n; ++i) {
+                ContactManifold m;
+                collide(sys.shape[i], predicted_[i], w, settings_.alert, m);
+                if (m.count == 0) continue;
+                m.set_bodies(i, body);
+                walls_.manifolds.push_back(m);
+            }
+        }
+    }
+
+    // Stage 2: a contact row per manifold point (W block, gap term β g/h or
+    // g/h); the rows across a Lees–Edwards boundary carry the height's mass.
+    void build_rows(const System<S>& sys, StepReport& rep) {
+        const double h = settings_.dt;
+        const double beta = settings_.restore_penetration ? 1.0 : settings_.overlap_correction;
+        pairs_.build_rows(pair_law_, sys.motion, h, beta);
+        walls_.build_rows(wall_law_, sys.motion, h, beta);
+        images_.build_rows(pair_law_, sys.motion, h, beta);
+        if (const LeesEdwards* le = lees_edwards(sys))
+            for (auto& r : images_.rows) add_height_mass(r, sys.motion[le->body]);
+        rep.pair_contacts = pairs_.size() + images_.size();
+        rep.wall_contacts = walls_.size();
+        for (const auto& m : pairs_.manifolds) rep.side_side_pairs += m.count == 2;
+        for (const auto& m : images_.manifolds) rep.side_side_pairs += m.count == 2;
+        for (double g : pairs_.gap) rep.max_overlap = std::max(rep.max_overlap, -g);
+        for (double g : walls_.gap) rep.max_overlap = std::max(rep.max_overlap, -g);
+        for (double g : images_.gap) rep.max_overlap = std::max(rep.max_overlap, -g);
+    }
+
+    // Stage 3: free velocities v + h M⁻¹ F_ext (gravity, the walls' loads, the
+    // Lees–Edwards height's load).
+    void add_free_velocities(System<S>& sys) const {
+        const double h = settings_.dt;
+        for (std::size_t i = 0; i < sys.particle_count(); ++i) {
+            sys.motion[i].vx += h * sys.gravity.x();
+            sys.motion[i].vy += h * sys.gravity.y();
+        }
+        for (std::size_t k = 0; k < sys.wall.size(); ++k) {
+            BodyMotion& m = sys.motion[sys.wall_body(k)];
+            m.vy += h * m.imy * sys.wall_load[k].y();
+        }
+        if (const LeesEdwards* le = lees_edwards(sys)) {
+            BodyMotion& m = sys.motion[le->body];
+            m.vy += h * m.imy * le->load;
+        }
+    }
+
+    // Stage 4: the impulses of contacts that persist (same bodies and
+    // feature) taken from the last step and applied to the free velocities.
+    void warm_start(System<S>& sys, StepReport& rep) {
+        rep.persistent_contacts = pairs_.warm_start_from(previous_pairs_) + walls_.warm_start_from(previous_walls_) +
+                                  images_.warm_start_from(previous_pairs_);
+        apply_impulses(pairs_, std::span<BodyMotion>(sys.motion));
+        apply_impulses(walls_, std::span<BodyMotion>(sys.motion));
+        if (const LeesEdwards* le = lees_edwards(sys))
+            apply_impulses(ImageContacts<PairLaw>{images_, le->body}, std::span<BodyMotion>(sys.motion));
+    }
+
+    // Stage 5: NLGS (nlgs.hpp) to tolerance or cap, on the strips of
+    // parallel_nlgs.hpp when there are threads; a Lees–Edwards cell's on one
+    // thread (the strips do not wrap in y yet).
+    void solve(System<S>& sys, StepReport& rep) {
+        const std::span<BodyMotion> motion(sys.motion);
+        if (const LeesEdwards* le = lees_edwards(sys)) {
+            ImageContacts<PairLaw> images{images_, le->body};
+            rep.solve = nlgs(motion, settings_.nlgs, pairs_, walls_, images);
+        } else if (settings_.threads > 1) {
+            if (!team_) team_ = std::make_shared<ThreadTeam>(settings_.threads);
+            double reach = 0.0;
+            for (double b : bound_) reach = std::max(reach, b);
+            const StripSchedule sched = strip_schedule(settings_.threads, std::span<const Pose>(predicted_),
+                                                       std::span<const BodyMotion>(sys.motion), sys.box,
+                                                       2.0 * reach + settings_.alert, pairs_, walls_);
+            rep.solve = sched.usable ? parallel_nlgs(*team_, sched, motion, settings_.nlgs, pairs_, walls_)
+                                     : nlgs(motion, settings_.nlgs, pairs_, walls_);
+        } else {
+            rep.solve = nlgs(motion, settings_.nlgs, pairs_, walls_);
+        }
+    }
+
+    // Stage 6: the natural-map error of the solution; then the image contacts
+    // join the pairs, where the analysis and the next warm start read them.
+    void measure_error(const System<S>& sys, StepReport& rep) {
+        const std::span<const BodyMotion> motion(sys.motion);
+        const LeesEdwards* le = lees_edwards(sys);
+        rep.natural_map_error =
+            !settings_.compute_error ? NAN
+            : le ? natural_map_error(motion, pairs_, walls_, ImageContacts<PairLaw>{images_, le->body})
+                 : natural_map_error(motion, pairs_, walls_);
+        if (le) pairs_.append(images_);
+        rep.natural_map_error_walls = settings_.compute_error ? natural_map_error(motion, walls_) : NAN;
+        for (const auto& r : pairs_.rows) rep.active_contacts += r.R[0] > 0.0;
+        for (const auto& r : walls_.rows) rep.active_contacts += r.R[0] > 0.0;
+    }
+
+    // Stage 7: x ← x + h (θ v_new + (1 − θ) v_old), x wrapped into [0, L).
+    void integrate(System<S>& sys) const {
+        const double h = settings_.dt, th = settings_.theta;
+        for (std::size_t i = 0; i < sys.particle_count(); ++i) {
+            const BodyMotion &m = sys.motion[i], &o = old_[i];
+            if (!std::isfinite(m.vx) || !std::isfinite(m.vy) || !std::isfinite(m.w))
+                throw Error("step: the velocity of particle " + std::to_string(i) +
+                            " is not finite: the solver diverged");
+            Pose& p = sys.pose[i];
+            p.x.x() = sys.box.wrap(p.x.x() + h * (th * m.vx + (1.0 - th) * o.vx));
+            p.x.y() += h * (th * m.vy + (1.0 - th) * o.vy);
+            p.theta += h * (th * m.w + (1.0 - th) * o.w);
+        }
+    }
+
+    // Stage 8: the walls by the same rule, or a Lees–Edwards cell's height and
+    // shift and the particles that left through its top or bottom.
+    void move_walls(System<S>& sys) const {
+        const double h = settings_.dt, th = settings_.theta;
+        for (std::size_t k = 0; k < sys.wall.size(); ++k) {
+            const std::uint32_t b = sys.wall_body(k);
+            const BodyMotion &m = sys.motion[b], &o = old_[b];
+            if (!std::isfinite(m.vy)) throw Error("step: the velocity of wall " + std::to_string(k) + " is not finite");
+            sys.wall[k].y += h * (th * m.vy + (1.0 - th) * o.vy);
+            sys.wall[k].shift += h * (th * m.vx + (1.0 - th) * o.vx);
+        }
+        if (sys.lees_edwards) slide_and_wrap(sys);
+    }
+
     // Images above the cell's top of the particles within reach of its bottom,
     // at the predicted configuration: appended to the detection's centres.
     void add_images_above(const System<S>& sys, const LeesEdwards& le, std::size_t n) {
@@ -272,23 +333,16 @@ private:
                 image_of_.push_back(i);
             }
     }
-    // The contacts of particles i and j (d = x_i − x_j, minimum image in x) as
-    // rows of group g; with `height`, j is seen through its image above a
-    // Lees–Edwards cell and the height's mass enters the rows. Returns the
-    // number of contact points (2: a side–side pair).
-    int add_pair_contacts(ContactGroup<PairLaw>& g, const System<S>& sys, std::uint32_t i, std::uint32_t j,
-                          const Vec2& d, double h, double beta, const BodyMotion* height = nullptr) {
-        FramePair fp;
+    // The manifold of particles i and j (d = x_i − x_j, minimum image in x, or
+    // j's image above a Lees–Edwards cell), appended to group g if they touch.
+    void add_pair_manifold(ContactGroup<PairLaw>& g, const System<S>& sys, std::uint32_t i, std::uint32_t j,
+                           const Vec2& d) {
+        ContactManifold m;
         const Pose image_j{predicted_[i].x - d, predicted_[j].theta};
-        collide(sys.shape[i], predicted_[i], sys.shape[j], image_j, settings_.alert, fp);
-        for (int k = 0; k < fp.count; ++k) {
-            ContactFrame f = fp.frame[k];
-            f.i = i;
-            f.j = j;
-            g.add(f, pair_law_, sys.motion, h, beta);
-            if (height) add_height_mass(g.rows.back(), *height);
-        }
-        return fp.count;
+        collide(sys.shape[i], predicted_[i], sys.shape[j], image_j, settings_.alert, m);
+        if (m.count == 0) return;
+        m.set_bodies(i, j);
+        g.manifolds.push_back(m);
     }
     // The height and the shift of a Lees–Edwards cell by the θ-method, then the
     // particles that left through the top or the bottom back into the cell.
@@ -328,19 +382,27 @@ private:
         a.put(g.key);
         a.put(R);
     }
-    template <class Archive, class G>
-    static void load_group(Archive& a, G& g) {
+    template <class Archive, class Impulses>
+    static void save_impulses(Archive& a, const Impulses& previous) {
         std::vector<std::uint64_t> key;
-        std::vector<std::remove_cvref_t<decltype(g.rows[0].R)>> R;
+        std::vector<typename Impulses::value_type::second_type> R;
+        for (const auto& [k, r] : previous) {
+            key.push_back(k);
+            R.push_back(r);
+        }
+        a.put(key);
+        a.put(R);
+    }
+    template <class Archive, class Impulses>
+    static void load_impulses(Archive& a, Impulses& previous) {
+        std::vector<std::uint64_t> key;
+        std::vector<typename Impulses::value_type::second_type> R;
         a.get(key);
         a.get(R);
         require(key.size() == R.size(), "checkpoint: contact keys and impulses differ in number");
-        g.clear();
-        g.rows.resize(R.size());
-        for (std::size_t k = 0; k < R.size(); ++k) g.rows[k].R = R[k];
-        g.key = std::move(key);
-        g.branch.assign(R.size(), Vec2::Zero());
-        g.gap.assign(R.size(), 0.0);
+        previous.resize(R.size());
+        for (std::size_t k = 0; k < R.size(); ++k) previous[k] = {key[k], R[k]};
+        std::sort(previous.begin(), previous.end());
     }
 
     PairLaw pair_law_;
@@ -358,6 +420,7 @@ private:
     std::vector<std::uint32_t> image_of_;  // the particle of each image in the detection
     typename ContactGroup<PairLaw>::Impulses previous_pairs_;  // the last step's impulses, for the warm start
     typename ContactGroup<WallLaw>::Impulses previous_walls_;
+    bool warm_start_loaded_ = false;  // previous_* come from a checkpoint, not from the rows
 };
 
 }  // namespace gouge

@@ -7,7 +7,7 @@
 // (symmetric Gauss–Seidel: deterministic, and it damps the directional bias
 // of a one-way sweep).
 //
-// Convergence (physics.md §4a, after LMGC90's "Quad" and "Maxm" norms): over
+// Convergence (docs/method.md, "Time stepping", after LMGC90's "Quad" and "Maxm" norms): over
 // one iteration, ΔU_α = W_α ΔR_α is the jump of contact α's local velocity
 // caused by its own update, and WR_α = W_α R_α the velocity its impulse produces;
 //   quad = sqrt(Σ|ΔU|² / Σ|WR|²),  maxm = max|ΔU| / sqrt(Σ|WR|² / n).
@@ -214,7 +214,7 @@ void add_natural_map_terms(std::span<const BodyMotion> motion, const ContactGrou
 }  // namespace detail
 
 /// Natural-map error of the global problem at the current velocities and
-/// impulses (physics.md §4b): sqrt(Σ_α |R_α − Π_K(R_α − ρ_α Ũ_α)|²) / |R|,
+/// impulses (docs/method.md, "Time stepping"): sqrt(Σ_α |R_α − Π_K(R_α − ρ_α Ũ_α)|²) / |R|,
 /// with ρ_α = 1/W_nn,α so that every term is an impulse; 0 for an exact
 /// solution of every contact's law.
 template <class... G>
