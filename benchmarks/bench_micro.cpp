@@ -100,7 +100,7 @@ gouge::System<S> tiled(const gouge::System<S>& sys, int k) {
         out.wall.push_back(sys.wall[w]);
         out.wall_load.push_back(sys.wall_load[w] * k);
         gouge::BodyMotion m = sys.motion[sys.wall_body(w)];
-        m.imy /= k;
+        m.inv_mass_y /= k;
         out.motion.push_back(m);
     }
     return out;

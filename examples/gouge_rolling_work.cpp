@@ -40,7 +40,7 @@ int roll(const Options& o, const S& shape, double theta0, WallLaw wall_law, doub
     sys.add_wall(gouge::HorizontalWall{0.0, 1.0, 0.0});
     const double m = sys.mass[0];
     sys.gravity = {0.0, -o.load / m};
-    sys.motion[0].imx = 0.0;  // the driver imposes v_x
+    sys.motion[0].inv_mass_x = 0.0;  // the driver imposes v_x
     sys.motion[0].vx = o.velocity;
     gouge::StepSettings st;
     st.dt = perimeter / o.velocity / static_cast<double>(o.steps);

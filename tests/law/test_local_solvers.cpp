@@ -197,8 +197,8 @@ TEST_CASE("Rough wall: open or stuck, exactly one case when the normal row decou
     for (int k = 0; k < 2000; ++k) {
         LocalProblem<3> p;
         // disk on a flat wall: W_nt = W_nw = 0, (t, w) block SPD
-        const double im = pos(rng), iI = pos(rng), R = pos(rng);
-        p.W = {im, 0, 0, 0, im + R * R * iI, -R * iI, 0, -R * iI, iI};
+        const double im = pos(rng), inv_inertia = pos(rng), R = pos(rng);
+        p.W = {im, 0, 0, 0, im + R * R * inv_inertia, -R * inv_inertia, 0, -R * inv_inertia, inv_inertia};
         p.b = {u(rng), u(rng), u(rng)};
         const auto Rg = RoughWall::solve(p);
         const auto Ug = local_velocity(p, Rg);

@@ -36,7 +36,7 @@ double kinetic_energy(const System<Disk>& s) {
     double e = 0.0;
     for (std::size_t i = 0; i < s.particle_count(); ++i) {
         const auto& m = s.motion[i];
-        e += 0.5 * s.mass[i] * (m.vx * m.vx + m.vy * m.vy) + 0.5 * m.w * m.w / m.iI;
+        e += 0.5 * s.mass[i] * (m.vx * m.vx + m.vy * m.vy) + 0.5 * m.w * m.w / m.inv_inertia;
     }
     return e;
 }
@@ -250,8 +250,8 @@ TEST_CASE("Two squares stacked face to face: a side-side pair carries the upper 
     // the resultant acts below the upper square's centre (x = 0.25): moment balance
     // contact abscissae from the lever cross products: r_j × n = r_x n_y when n = (0, n_y)
     REQUIRE(std::abs(p.rows[0].nx) < 1e-12);
-    const double x0 = sys.pose[1].x.x() + p.rows[0].cnj / p.rows[0].ny;
-    const double x1 = sys.pose[1].x.x() + p.rows[1].cnj / p.rows[1].ny;
+    const double x0 = sys.pose[1].x.x() + p.rows[0].cross_n_j / p.rows[0].ny;
+    const double x1 = sys.pose[1].x.x() + p.rows[1].cross_n_j / p.rows[1].ny;
     const double xr = (p.rows[0].R[0] * x0 + p.rows[1].R[0] * x1) / (p.rows[0].R[0] + p.rows[1].R[0]);
     CHECK(xr == Approx(0.25).margin(1e-9));
     CHECK(std::min(x0, x1) == Approx(-0.25).margin(1e-9));  // ends of the common segment [-0.25, 0.5]

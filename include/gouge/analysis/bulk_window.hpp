@@ -52,11 +52,11 @@ struct BulkWindow {
 /// row's cross products: r × n and r × t give r = (r × t) n − (r × n) t.
 template <int D>
 [[nodiscard]] Vec2 lever_i(const ContactRow<D>& r) {
-    return Vec2{r.cti * r.nx + r.cni * r.ny, r.cti * r.ny - r.cni * r.nx};
+    return Vec2{r.cross_t_i * r.nx + r.cross_n_i * r.ny, r.cross_t_i * r.ny - r.cross_n_i * r.nx};
 }
 template <int D>
 [[nodiscard]] Vec2 lever_j(const ContactRow<D>& r) {
-    return Vec2{r.ctj * r.nx + r.cnj * r.ny, r.ctj * r.ny - r.cnj * r.nx};
+    return Vec2{r.cross_t_j * r.nx + r.cross_n_j * r.ny, r.cross_t_j * r.ny - r.cross_n_j * r.nx};
 }
 
 namespace detail {

@@ -54,16 +54,13 @@ struct PolygonFrame {
     /// Index k modulo N.
     static int wrap(int k) { return ((k % N) + N) % N; }
     /// Vertex furthest along the direction of angle a.
-    [[nodiscard]] int support_at_angle(double a) const {
-        return wrap(static_cast<int>(std::lround((a - theta) * N / (2.0 * std::numbers::pi))));
-    }
+    [[nodiscard]] int support_at_angle(double a) const { return RegularPolygon<N>::support_at_angle(pose(), a); }
     /// Vertex furthest along u.
-    [[nodiscard]] int support(const Vec2& u) const { return support_at_angle(std::atan2(u.y(), u.x())); }
+    [[nodiscard]] int support(const Vec2& u) const { return RegularPolygon<N>::support(pose(), u); }
     /// Side whose normal is nearest to u.
-    [[nodiscard]] int side_facing(const Vec2& u) const {
-        return wrap(static_cast<int>(
-            std::lround((std::atan2(u.y(), u.x()) - theta - std::numbers::pi / N) * N / (2.0 * std::numbers::pi))));
-    }
+    [[nodiscard]] int side_facing(const Vec2& u) const { return RegularPolygon<N>::side_facing(pose(), u); }
+    /// The pose the frame was made at.
+    [[nodiscard]] Pose pose() const { return Pose{centre, theta}; }
     /// Angle of the normal of side k.
     [[nodiscard]] double normal_angle(int k) const { return theta + std::numbers::pi * (2 * k + 1) / N; }
 };

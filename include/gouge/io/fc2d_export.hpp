@@ -52,7 +52,7 @@ Fc2dProblem fc2d_problem_of(const ContactGroup<L>& pairs, std::span<const BodyMo
     auto rows_of = [&](int a, std::uint32_t b, double h[2][3]) {
         const auto& r = pairs.rows[a];
         const double s = (b == r.i) ? 1.0 : -1.0;
-        const double cn = (b == r.i) ? r.cni : r.cnj, ct = (b == r.i) ? r.cti : r.ctj;
+        const double cn = (b == r.i) ? r.cross_n_i : r.cross_n_j, ct = (b == r.i) ? r.cross_t_i : r.cross_t_j;
         h[0][0] = s * r.nx, h[0][1] = s * r.ny, h[0][2] = s * cn;
         h[1][0] = -s * r.ny, h[1][1] = s * r.nx, h[1][2] = s * ct;
     };
@@ -65,7 +65,7 @@ Fc2dProblem fc2d_problem_of(const ContactGroup<L>& pairs, std::span<const BodyMo
         p.mu[a] = r.mu;
         for (std::uint32_t b : {r.i, r.j}) {
             const BodyMotion& m = motion[b];
-            if (m.imx == 0.0 && m.imy == 0.0 && m.iI == 0.0) continue;  // a fixed body couples nothing
+            if (m.inv_mass_x == 0.0 && m.inv_mass_y == 0.0 && m.inv_inertia == 0.0) continue;  // a fixed body couples nothing
             double ha[2][3];
             rows_of(a, b, ha);
             for (int c : of_body[b]) {
@@ -73,7 +73,7 @@ Fc2dProblem fc2d_problem_of(const ContactGroup<L>& pairs, std::span<const BodyMo
                 rows_of(c, b, hc);
                 for (int x = 0; x < 2; ++x)
                     for (int y = 0; y < 2; ++y) {
-                        const double w = ha[x][0] * m.imx * hc[y][0] + ha[x][1] * m.imy * hc[y][1] + ha[x][2] * m.iI * hc[y][2];
+                        const double w = ha[x][0] * m.inv_mass_x * hc[y][0] + ha[x][1] * m.inv_mass_y * hc[y][1] + ha[x][2] * m.inv_inertia * hc[y][2];
                         if (w != 0.0) t.emplace_back(2 * a + x, 2 * c + y, w);
                     }
             }

@@ -25,7 +25,7 @@ struct Coulomb {
     /// μ_s of every contact of this law.
     [[nodiscard]] double sliding_coefficient() const { return mu_s; }
     /// No rolling resistance.
-    [[nodiscard]] double roll_limit(double /*branch_length*/) const { return 0.0; }
+    [[nodiscard]] double roll_limit(double /*rolling_arm*/) const { return 0.0; }
 
     /// The law's cases in their order of trial.
     static constexpr std::array<LocalCase, 4> cases{{
@@ -36,10 +36,9 @@ struct Coulomb {
     }};
 
     /// Exact solution of the 2×2 local problem (closed forms of each case).
-    [[nodiscard]] static LocalVector<2> solve(const LocalProblem<2>& p, LocalCase* which = nullptr) {
+    [[nodiscard]] static LocalVector<2> solve(const LocalProblem<2>& p) {
         const double bn = p.b[0], bt = p.b[1];
         if (bn >= 0.0) {  // open
-            if (which) *which = cases[0];
             return {0.0, 0.0};
         }
         const double Wnn = p.W[0], Wnt = p.W[1], Wtt = p.W[3], mu = p.mu;
@@ -50,7 +49,6 @@ struct Coulomb {
         const double rn = (-bn * Wtt + bt * Wnt) / det;
         const double rt = (-bt * Wnn + bn * Wnt) / det;
         if (rn >= -eps_r && std::abs(rt) <= mu * rn + eps_r) {
-            if (which) *which = cases[1];
             return {rn, rt};
         }
         // slide+: r_t = −μ r_n, ũ_n = 0
@@ -58,7 +56,6 @@ struct Coulomb {
         if (dp > 0.0) {
             const double r = -bn / dp;
             if (bt + (Wnt - mu * Wtt) * r >= -eps_u) {
-                if (which) *which = cases[2];
                 return {r, -mu * r};
             }
         }
@@ -67,17 +64,16 @@ struct Coulomb {
         if (dm > 0.0) {
             const double r = -bn / dm;
             if (bt + (Wnt + mu * Wtt) * r <= eps_u) {
-                if (which) *which = cases[3];
                 return {r, mu * r};
             }
         }
-        return solve_at_case_boundary(p, which);
+        return solve_at_case_boundary(p);
     }
 
     /// Round-off at a case boundary: the general case machinery, kept out of
     /// line so that the closed forms above stay lean (the NLGS's hot path).
-    [[gnu::cold, gnu::noinline]] static LocalVector<2> solve_at_case_boundary(const LocalProblem<2>& p, LocalCase* which) {
-        return solve_by_fixed_cases<2, cases[1], cases[2], cases[3]>(p, which);
+    [[gnu::cold, gnu::noinline]] static LocalVector<2> solve_at_case_boundary(const LocalProblem<2>& p) {
+        return solve_by_fixed_cases<2, cases[1], cases[2], cases[3]>(p);
     }
 
     /// |R − Π_K(R − ρ Ũ)|² with Ũ = (ũ_n + μ|u_t|, u_t) (De Saxcé's modified velocity).

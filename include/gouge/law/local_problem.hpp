@@ -179,17 +179,14 @@ template <int D, LocalCase C>
 /// Exact local solution by enumeration: the open case, then the closed cases
 /// Cs in their order; the first admissible case wins (the laws can have several
 /// solutions when W is far from diagonal and μ is large), and when round-off
-/// leaves none admissible the least-violating one is returned. `which`, when
-/// given, receives the case.
+/// leaves none admissible the least-violating one is returned.
 template <int D, LocalCase... Cs>
-[[nodiscard]] inline LocalVector<D> solve_by_fixed_cases(const LocalProblem<D>& p, LocalCase* which = nullptr) {
+[[nodiscard]] inline LocalVector<D> solve_by_fixed_cases(const LocalProblem<D>& p) {
     if (p.b[0] >= 0.0) {
-        if (which) *which = LocalCase{};
         return LocalVector<D>{};
     }
     const LocalScales<D> s(p);
     LocalVector<D> best{}, result{};
-    LocalCase best_case{};
     double best_violation = INFINITY;
     bool found = false;
     auto attempt = [&]<LocalCase C>() {
@@ -198,19 +195,16 @@ template <int D, LocalCase... Cs>
         const double v = case_violation(p, R, local_velocity(p, R), C, s);
         if (v <= local_case_tolerance) {
             result = R;
-            if (which) *which = C;
             return true;
         }
         if (v < best_violation) {
             best_violation = v;
             best = R;
-            best_case = C;
         }
         return false;
     };
     found = (attempt.template operator()<Cs>() || ...);
     if (found) return result;
-    if (which) *which = best_case;
     return best;
 }
 

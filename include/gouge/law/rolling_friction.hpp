@@ -30,7 +30,7 @@ struct RollingFriction {
     /// μ_s of every contact of this law.
     [[nodiscard]] double sliding_coefficient() const { return mu_s; }
     /// The torque limit per unit normal impulse, μ_r |ℓ|.
-    [[nodiscard]] double roll_limit(double branch_length) const { return mu_r * branch_length; }
+    [[nodiscard]] double roll_limit(double rolling_arm) const { return mu_r * rolling_arm; }
 
     /// The law's cases in their order of trial.
     static constexpr std::array<LocalCase, 10> cases{{
@@ -49,9 +49,8 @@ struct RollingFriction {
     /// Exact solution of the 3×3 local problem. The two commonest cases, open
     /// and (stick, lock), have closed forms (the latter by the adjugate of W);
     /// the others go through solve_by_fixed_cases.
-    [[nodiscard]] static LocalVector<3> solve(const LocalProblem<3>& p, LocalCase* which = nullptr) {
+    [[nodiscard]] static LocalVector<3> solve(const LocalProblem<3>& p) {
         if (p.b[0] >= 0.0) {  // open: the common case of a separating contact, no solve
-            if (which) *which = cases[0];
             return {0.0, 0.0, 0.0};
         }
         const auto& W = p.W;
@@ -67,12 +66,11 @@ struct RollingFriction {
             const double m = -(C * bn + E * bt + F * bw) / det;
             const double eps = local_case_tolerance * std::max(-bn / a, rn);
             if (rn >= -eps && std::abs(rt) <= p.mu * rn + eps && std::abs(m) <= p.roll_limit * rn + eps) {
-                if (which) *which = cases[1];
                 return {rn, rt, m};
             }
         }
         return solve_by_fixed_cases<3, cases[1], cases[2], cases[3], cases[4], cases[5], cases[6], cases[7], cases[8],
-                                    cases[9]>(p, which);
+                                    cases[9]>(p);
     }
 
     /// |R − Π_K(R − ρ Ũ)|² with Ũ = (ũ_n + μ_s|u_t| + μ_r|ℓ||w|, u_t, w).

@@ -25,25 +25,23 @@ struct RoughWall {
     /// Unbounded sliding friction.
     [[nodiscard]] double sliding_coefficient() const { return std::numeric_limits<double>::infinity(); }
     /// Unbounded rolling friction.
-    [[nodiscard]] double roll_limit(double /*branch_length*/) const { return std::numeric_limits<double>::infinity(); }
+    [[nodiscard]] double roll_limit(double /*rolling_arm*/) const { return std::numeric_limits<double>::infinity(); }
 
     /// Exact local solution.
-    [[nodiscard]] static LocalVector<3> solve(const LocalProblem<3>& p, LocalCase* which = nullptr) {
+    [[nodiscard]] static LocalVector<3> solve(const LocalProblem<3>& p) {
         if (p.b[0] >= 0.0) {
-            if (which) *which = {true, Mode::stick, Mode::stick};
             return {0.0, 0.0, 0.0};
         }
         LocalVector<3> R{};
         constexpr LocalCase stuck{false, Mode::stick, Mode::stick};
         if (solve_fixed_case<3, stuck>(p, R) && R[0] >= 0.0) {
-            if (which) *which = stuck;
             return R;
         }
         LocalProblem<3> finite = p;
         finite.mu = fallback_coefficient;
         finite.roll_limit = fallback_coefficient;
         constexpr auto& c = RollingFriction::cases;
-        return solve_by_fixed_cases<3, c[1], c[2], c[3], c[4], c[5], c[6], c[7], c[8], c[9]>(finite, which);
+        return solve_by_fixed_cases<3, c[1], c[2], c[3], c[4], c[5], c[6], c[7], c[8], c[9]>(finite);
     }
 
     /// Residual of the law: the natural map of the normal part,

@@ -13,12 +13,4 @@ concept Shape = std::copyable<S> && requires(const S& s) {
     { s.bounding_radius() } -> std::convertible_to<double>;
 };
 
-/// Unspecialised shape traits fail with a sentence (as Boost.Geometry does).
-template <class S>
-struct ShapeTraits {
-    static_assert(sizeof(S) == 0,
-                  "gouge: this type is not a gouge shape; a shape needs area(), "
-                  "inertia_per_mass() and bounding_radius() (see gouge/shape/concepts.hpp)");
-};
-
 }  // namespace gouge

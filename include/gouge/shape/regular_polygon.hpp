@@ -67,11 +67,14 @@ struct RegularPolygon {
         const double a = p.theta + std::numbers::pi * (2 * k + 1) / N;
         return {std::cos(a), std::sin(a)};
     }
-    /// Index of the vertex furthest along direction u (the support vertex).
-    [[nodiscard]] static int support(const Pose& p, const Vec2& u) {
-        const double a = std::atan2(u.y(), u.x()) - p.theta;
-        const int k = static_cast<int>(std::lround(a * N / (2.0 * std::numbers::pi)));
+    /// Index of the vertex furthest along the direction of angle a (the support vertex).
+    [[nodiscard]] static int support_at_angle(const Pose& p, double a) {
+        const int k = static_cast<int>(std::lround((a - p.theta) * N / (2.0 * std::numbers::pi)));
         return ((k % N) + N) % N;
+    }
+    /// Index of the vertex furthest along direction u.
+    [[nodiscard]] static int support(const Pose& p, const Vec2& u) {
+        return support_at_angle(p, std::atan2(u.y(), u.x()));
     }
     /// Index of the side whose outward normal is nearest to direction u.
     [[nodiscard]] static int side_facing(const Pose& p, const Vec2& u) {

@@ -25,11 +25,11 @@ template <int D>
 struct ContactRow {
     std::uint32_t i = 0, j = 0;   ///< bodies
     double nx = 0.0, ny = 1.0;    ///< normal (tangent t = (−n_y, n_x))
-    double cni = 0.0, cti = 0.0;  ///< r_i × n, r_i × t
-    double cnj = 0.0, ctj = 0.0;  ///< r_j × n, r_j × t
+    double cross_n_i = 0.0, cross_t_i = 0.0;  ///< r_i × n, r_i × t
+    double cross_n_j = 0.0, cross_t_j = 0.0;  ///< r_j × n, r_j × t
     double bias = 0.0;            ///< gap term added to u_n: max(g, 0)/h (or g/h)
     double mu = 0.0;              ///< μ_s
-    double roll = 0.0;            ///< μ_r |ℓ| (D = 3)
+    double roll_limit = 0.0;      ///< μ_r |ℓ| (D = 3)
     LocalMatrix<D> W{};           ///< Delassus block
     LocalVector<D> R{};           ///< impulses (r_n, r_t[, m])
 };
@@ -126,22 +126,22 @@ private:
         r.nx = f.normal.x();
         r.ny = f.normal.y();
         const Vec2 t = perp(f.normal);
-        r.cni = cross(f.lever_i, f.normal);
-        r.cti = cross(f.lever_i, t);
-        r.cnj = cross(f.lever_j, f.normal);
-        r.ctj = cross(f.lever_j, t);
+        r.cross_n_i = cross(f.lever_i, f.normal);
+        r.cross_t_i = cross(f.lever_i, t);
+        r.cross_n_j = cross(f.lever_j, f.normal);
+        r.cross_t_j = cross(f.lever_j, t);
         r.bias = (f.gap >= 0.0 ? f.gap : overlap_correction * f.gap) / h;
         r.mu = law.sliding_coefficient();
-        r.roll = law.roll_limit(f.rolling_arm);
+        r.roll_limit = law.roll_limit(f.rolling_arm);
         const BodyMotion& a = motion[f.i];
         const BodyMotion& b = motion[f.j];
         // W = G_i M_i⁻¹ G_iᵀ + G_j M_j⁻¹ G_jᵀ, rows of G: (n, r×n), (t, r×t), (0, 0, 1)
         const double gx[3] = {r.nx, t.x(), 0.0}, gy[3] = {r.ny, t.y(), 0.0};
-        const double gi[3] = {r.cni, r.cti, 1.0}, gj[3] = {r.cnj, r.ctj, 1.0};
+        const double gi[3] = {r.cross_n_i, r.cross_t_i, 1.0}, gj[3] = {r.cross_n_j, r.cross_t_j, 1.0};
         for (int p = 0; p < L::dofs; ++p)
             for (int q = 0; q < L::dofs; ++q)
-                r.W[p * L::dofs + q] = (a.imx + b.imx) * gx[p] * gx[q] + (a.imy + b.imy) * gy[p] * gy[q] +
-                                       a.iI * gi[p] * gi[q] + b.iI * gj[p] * gj[q];
+                r.W[p * L::dofs + q] = (a.inv_mass_x + b.inv_mass_x) * gx[p] * gx[q] + (a.inv_mass_y + b.inv_mass_y) * gy[p] * gy[q] +
+                                       a.inv_inertia * gi[p] * gi[q] + b.inv_inertia * gj[p] * gj[q];
         rows.push_back(r);
         branch.push_back(f.branch);
         gap.push_back(f.gap);

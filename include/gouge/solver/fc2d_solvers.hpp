@@ -170,11 +170,13 @@ inline Fc2dDiagnosis diagnose_fc2d(const Fc2dProblem& p) {
 /// Nonlinear Gauss–Seidel with exact local solves.
 struct Fc2dNlgs {
     static constexpr const char* name = "nlgs";
+    static constexpr bool newton_polish = false;  ///< NLGS sweeps only
 };
 
 /// NLGS, then primal–dual active-set (semismooth Newton) steps.
 struct Fc2dActiveSetNewton {
     static constexpr const char* name = "nlgs-newton";
+    static constexpr bool newton_polish = true;  ///< active-set Newton steps once the error is below newton_from
 };
 
 namespace fc2d {
@@ -249,7 +251,7 @@ Fc2dReport solve_fc2d(const Fc2dProblem& p, Eigen::VectorXd& r, const Fc2dSettin
                 fmt::format("fc2d: W_nn of contact {} is {}, not positive: the local problem has no solution", i,
                             p.W.coeff(2 * i, 2 * i)));
     double err = fc2d::natural_map_norm(p, q, x, u), best_err = err;
-    bool newton = std::is_same_v<Solver, Fc2dActiveSetNewton>;
+    bool newton = Solver::newton_polish;
     std::vector<int> status(p.contacts, -1);
     int newton_steps = 0, rejected = 0;
     long k = 0;

@@ -31,7 +31,7 @@ template <int D>
 void add_height_mass(ContactRow<D>& r, const BodyMotion& height) {
     const double gx[3] = {r.nx, -r.ny, 0.0}, gy[3] = {r.ny, r.nx, 0.0};
     for (int p = 0; p < D; ++p)
-        for (int q = 0; q < D; ++q) r.W[p * D + q] += height.imx * gx[p] * gx[q] + height.imy * gy[p] * gy[q];
+        for (int q = 0; q < D; ++q) r.W[p * D + q] += height.inv_mass_x * gx[p] * gx[q] + height.inv_mass_y * gy[p] * gy[q];
 }
 
 namespace detail {
@@ -47,8 +47,8 @@ template <int D>
 inline void apply_image_impulse(const ContactRow<D>& r, const std::type_identity_t<LocalVector<D>>& dR, BodyMotion& a, BodyMotion& b,
                                 BodyMotion& height) {
     apply_impulse(r, dR, a, b);
-    height.vx -= height.imx * (r.nx * dR[0] - r.ny * dR[1]);
-    height.vy -= height.imy * (r.ny * dR[0] + r.nx * dR[1]);
+    height.vx -= height.inv_mass_x * (r.nx * dR[0] - r.ny * dR[1]);
+    height.vy -= height.inv_mass_y * (r.ny * dR[0] + r.nx * dR[1]);
 }
 }  // namespace detail
 

@@ -226,11 +226,11 @@ private:
         }
         for (std::size_t k = 0; k < sys.wall.size(); ++k) {
             BodyMotion& m = sys.motion[sys.wall_body(k)];
-            m.vy += h * m.imy * sys.wall_load[k].y();
+            m.vy += h * m.inv_mass_y * sys.wall_load[k].y();
         }
         if (const LeesEdwards* le = lees_edwards(sys)) {
             BodyMotion& m = sys.motion[le->body];
-            m.vy += h * m.imy * le->load;
+            m.vy += h * m.inv_mass_y * le->load;
         }
     }
 

@@ -27,7 +27,6 @@ namespace gouge {
 struct NlgsSettings {
     double tolerance = 1.666e-4;  ///< on the quad norm (maxm: 16 × tolerance)
     int max_iterations = 1000;    ///< iteration cap
-    int min_iterations = 1;       ///< sweeps made before convergence is tested
 };
 
 /// Outcome of one NLGS solve.
@@ -52,8 +51,8 @@ template <int D>
 inline LocalVector<D> current_local_velocity(const ContactRow<D>& r, const BodyMotion& a, const BodyMotion& b) {
     const double dvx = a.vx - b.vx, dvy = a.vy - b.vy;
     LocalVector<D> U;
-    U[0] = r.nx * dvx + r.ny * dvy + r.cni * a.w - r.cnj * b.w + r.bias;
-    U[1] = -r.ny * dvx + r.nx * dvy + r.cti * a.w - r.ctj * b.w;
+    U[0] = r.nx * dvx + r.ny * dvy + r.cross_n_i * a.w - r.cross_n_j * b.w + r.bias;
+    U[1] = -r.ny * dvx + r.nx * dvy + r.cross_t_i * a.w - r.cross_t_j * b.w;
     if constexpr (D == 3) U[2] = a.w - b.w;
     return U;
 }
@@ -63,18 +62,18 @@ template <int D>
 inline void apply_impulse(const ContactRow<D>& r, const std::type_identity_t<LocalVector<D>>& dR, BodyMotion& a, BodyMotion& b) {
     const double px = r.nx * dR[0] - r.ny * dR[1];
     const double py = r.ny * dR[0] + r.nx * dR[1];
-    double ti = r.cni * dR[0] + r.cti * dR[1];
-    double tj = r.cnj * dR[0] + r.ctj * dR[1];
+    double ti = r.cross_n_i * dR[0] + r.cross_t_i * dR[1];
+    double tj = r.cross_n_j * dR[0] + r.cross_t_j * dR[1];
     if constexpr (D == 3) {
         ti += dR[2];
         tj += dR[2];
     }
-    a.vx += a.imx * px;
-    a.vy += a.imy * py;
-    a.w += a.iI * ti;
-    b.vx -= b.imx * px;
-    b.vy -= b.imy * py;
-    b.w -= b.iI * tj;
+    a.vx += a.inv_mass_x * px;
+    a.vy += a.inv_mass_y * py;
+    a.w += a.inv_inertia * ti;
+    b.vx -= b.inv_mass_x * px;
+    b.vy -= b.inv_mass_y * py;
+    b.w -= b.inv_inertia * tj;
 }
 
 /// The local problem of row r at the current velocities.
@@ -83,7 +82,7 @@ inline LocalProblem<D> local_problem(const ContactRow<D>& r, const BodyMotion& a
     LocalProblem<D> p;
     p.W = r.W;
     p.mu = r.mu;
-    p.roll_limit = r.roll;
+    p.roll_limit = r.roll_limit;
     const LocalVector<D> U = current_local_velocity(r, a, b);
     for (int q = 0; q < D; ++q) {
         double s = U[q];
@@ -154,7 +153,7 @@ inline bool converged_norms(const NormSums& sums, NlgsResult& res, const NlgsSet
     } else {  // no impulse anywhere: converged iff nothing changed
         res.quad = res.maxm = sums.dU2 > 0.0 ? INFINITY : 0.0;
     }
-    return res.iterations >= s.min_iterations && res.quad < s.tolerance && res.maxm < 16.0 * s.tolerance;
+    return res.quad < s.tolerance && res.maxm < 16.0 * s.tolerance;
 }
 
 /// Backward sweeps over the groups, last group first.

@@ -161,7 +161,7 @@ StripSchedule strip_schedule(int threads, std::span<const Pose> pose, std::span<
         s.body_strip[b] = s.usable ? std::min(strips - 1, static_cast<int>(box.wrap(pose[b].x.x()) / width)) : 0;
     s.fixed.assign(motion.size(), false);
     for (std::size_t b = N; b < motion.size(); ++b)
-        s.fixed[b] = motion[b].imx == 0.0 && motion[b].imy == 0.0 && motion[b].iI == 0.0;
+        s.fixed[b] = motion[b].inv_mass_x == 0.0 && motion[b].inv_mass_y == 0.0 && motion[b].inv_inertia == 0.0;
     // the thread of each particle's free-wall contacts (−1: none yet, −2: two threads' walls)
     std::vector<int> wall_thread(N, -1);
     auto note_walls = [&](const auto& g) {

@@ -21,7 +21,7 @@ namespace gouge {
 /// (imposed velocity, 1/m_x = 0) and free in y (pressure controlled).
 struct BodyMotion {
     double vx = 0.0, vy = 0.0, w = 0.0;       ///< velocity and angular velocity
-    double imx = 0.0, imy = 0.0, iI = 0.0;    ///< inverse masses (x, y) and inverse inertia
+    double inv_mass_x = 0.0, inv_mass_y = 0.0, inv_inertia = 0.0;    ///< inverse masses (x, y) and inverse inertia
 };
 
 /// Particles of shape S and horizontal walls, or particles in a Lees–Edwards
