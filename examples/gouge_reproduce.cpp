@@ -3,7 +3,8 @@
 // friction μ_r and regular polygons with n_s sides, several seeds each, each
 // case one gouge-shear run in DIR/cases/NAME. Then the results are collected
 // into DIR/results.csv (one row per run) and DIR/points.csv (one row per point
-// of the figures: mean over seeds, pooled standard deviation).
+// of the figures: mean over seeds, pooled standard deviation, and the
+// standard error across seeds, or one seed's block-average standard error).
 //
 //   run here:        gouge-reproduce --out DIR [--jobs J] ...
 //   run elsewhere:   gouge-reproduce --out DIR --list ... > cases.txt
@@ -468,6 +469,9 @@ int main(int argc, char** argv) {
     try {
         if (!cli.parse(argc, argv, std::cout)) return 0;
         if (o.out.empty()) throw gouge::UsageError("--out: the output directory must not be empty");
+        if (o.cell == "lees-edwards" && o.threads > 1)
+            throw gouge::UsageError("--threads: the Lees-Edwards cell solves on one thread; run more at a time with "
+                                    "--jobs instead");
         if (o.list && o.collect_only) throw gouge::UsageError("--list and --collect exclude each other");
         if (o.shear_exe.empty()) o.shear_exe = default_shear_exe(argv[0]).string();
         o.shear_exe = fs::absolute(o.shear_exe).string();

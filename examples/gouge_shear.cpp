@@ -383,7 +383,7 @@ int run(const Options& o, Law law) {
     auto stat = [&](const char* key) {
         const auto m = gouge::statistics_from(series["strain"], series[key], from);
         return nlohmann::json{{"mean", finite_or_null(m.mean)}, {"std", finite_or_null(m.std)},
-                              {"sem", finite_or_null(m.sem)},
+                              {"sem", finite_or_null(m.sem)}, {"sem_error", finite_or_null(m.sem_error)},
                               {"correlation_strain", finite_or_null(m.inefficiency * sample_strain)},
                               {"sem_converged", m.plateau}, {"samples", m.samples}};
     };
@@ -394,7 +394,9 @@ int run(const Options& o, Law law) {
         const double b = gouge::statistics_from(series["strain"], series[yx], from).mean;
         const auto d = gouge::statistics_from(series["strain"], series[difference], from);
         return nlohmann::json{{"mean", finite_or_null(std::abs(a - b) / std::abs(a + b))},
-                              {"sem", finite_or_null(d.sem / std::abs(a + b))}, {"sem_converged", d.plateau}};
+                              {"sem", finite_or_null(d.sem / std::abs(a + b))},
+                              {"correlation_strain", finite_or_null(d.inefficiency * sample_strain)},
+                              {"sem_converged", d.plateau}};
     };
     const long step = st.step;
     const double steps_d = std::max(1.0, double(step));
@@ -650,7 +652,7 @@ int main(int argc, char** argv) {
         .option("alert", c.alert, "alert distance / d", 0.0, 1.0)
         .option("tol", c.tolerance, "NLGS tolerance (quad norm)", 1e-14, 1.0)
         .option("max-iter", c.max_iterations, "NLGS iteration cap", 1, 100000000)
-        .option("wall-mass", c.wall_mass, "top wall mass (0: rho L d)", 0.0, 1e12)
+        .option("wall-mass", c.wall_mass, "mass of the top wall, or of the Lees-Edwards cell's height (0: rho L d)", 0.0, 1e12)
         .option("seed", seed, "random seed", 0, std::numeric_limits<long long>::max())
         .option("threads", o.threads, "NLGS threads (strips of the cell; deterministic for a given count)", 1, 64)
         .option("shape", o.shape, "particle shape", {"disk", "polygon"})
@@ -702,6 +704,9 @@ int main(int argc, char** argv) {
         if (o.profile_classes != 0 && o.profile_classes < 3)
             throw gouge::UsageError(fmt::format("--profile-classes: {} is too few (0: automatic, or at least 3)",
                                                 o.profile_classes));
+        if (o.cell_kind == "lees-edwards" && o.threads > 1)
+            throw gouge::UsageError(fmt::format("--threads {}: the Lees-Edwards cell solves on one thread (the NLGS "
+                                                "strips do not wrap in y yet); run it with --threads 1", o.threads));
         if (!fc2d_at.empty()) {
             if (o.cell_kind == "lees-edwards")
                 throw gouge::UsageError("--fc2d-at: the Lees-Edwards cell's contacts across its boundary involve the "

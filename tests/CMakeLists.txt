@@ -48,6 +48,9 @@ if(TARGET gouge-shear)
   add_test(NAME cli.small_run_lees_edwards COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gouge-shear>
            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/small-run-lees-edwards "-DARGS=--cell;lees-edwards;--mu-r;0.1"
            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/small_run.cmake)
+  add_test(NAME cli.small_run_lees_edwards_polygons COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gouge-shear>
+           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/small-run-lees-edwards-polygons
+           "-DARGS=--cell;lees-edwards;--shape;polygon;--sides;4" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/small_run.cmake)
   add_test(NAME cli.small_run_polygons COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gouge-shear>
            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/small-run-polygons "-DARGS=--shape;polygon;--sides;6"
            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/small_run.cmake)

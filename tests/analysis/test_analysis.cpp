@@ -94,6 +94,31 @@ TEST_CASE("Block averaging: the standard error of AR(1) series against its close
             CHECK(b.inefficiency == Approx(g_true).epsilon(0.4));
         }
     }
+    // the error of the standard error: the spread of sem over independent series
+    {
+        const std::size_t n = std::size_t{1} << 15;
+        std::vector<double> sems, errors;
+        for (std::uint64_t seed = 11; seed <= 42; ++seed) {
+            std::mt19937_64 rng(seed);
+            std::normal_distribution<double> e(0.0, 1.0);
+            std::vector<double> x(n);
+            double y = e(rng) / std::sqrt(1.0 - 0.81);
+            for (auto& v : x) v = y = 0.9 * y + e(rng);
+            const auto b = block_average(x);
+            CHECK(b.sem_error == Approx(b.sem / std::sqrt(2.0 * (static_cast<double>(n / b.block) - 1.0))));
+            sems.push_back(b.sem);
+            errors.push_back(b.sem_error);
+        }
+        double mean = 0.0, spread = 0.0, error = 0.0;
+        for (std::size_t k = 0; k < sems.size(); ++k) mean += sems[k] / double(sems.size());
+        for (std::size_t k = 0; k < sems.size(); ++k) {
+            spread += (sems[k] - mean) * (sems[k] - mean) / double(sems.size() - 1);
+            error += errors[k] / double(sems.size());
+        }
+        INFO("spread of sem " << std::sqrt(spread) << ", mean sem_error " << error);
+        CHECK(std::sqrt(spread) > 0.5 * error);
+        CHECK(std::sqrt(spread) < 2.0 * error);
+    }
     // a constant series has no error; a short correlated one says it found no plateau
     CHECK(block_average(std::vector<double>(100, 3.0)).sem == 0.0);
     std::vector<double> ramp(64);

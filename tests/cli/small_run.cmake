@@ -13,7 +13,7 @@ foreach(key q_over_p solid_fraction coordination inertial_number strain steps pa
   endif()
 endforeach()
 foreach(path "bulk;q_over_p;sem" "bulk;solid_fraction;mean" "bulk;anisotropy;a_n;mean" "anisotropy;exact;a_n;mean"
-             "q_over_p;correlation_strain" "bulk;asymmetry" "cell")
+             "q_over_p;correlation_strain" "q_over_p;sem_error" "bulk;asymmetry;sem" "cell")
   string(JSON value ERROR_VARIABLE err GET "${summary}" ${path})
   if(err)
     message(FATAL_ERROR "summary.json has no ${path}: ${err}")

@@ -29,6 +29,7 @@ expect_error "fc2d-at: 'x' is not a step number" --fc2d-at 3,x
 expect_error "fc2d-at: '0' is not a step number" --fc2d-at 0
 expect_error "fc2d-at: '' is not a step number" --fc2d-at 3,,4
 expect_error "no rolling unknown" --fc2d-at 3 --mu-r 0.1
+expect_error "Lees-Edwards cell solves on one thread" --cell lees-edwards --threads 2
 "$exe" --help | grep -q -- "--mu-r" || { echo "FAIL: --help lists no --mu-r"; fail=1; }
 
 # failures detected while running: exit 3, the step, the quantity and the bound named, results kept

@@ -179,7 +179,8 @@ TEST_CASE("Lees-Edwards cell: sigma_yy held at sigma_n, sigma_xy = the traction 
     CHECK(m_sxy.mean == Approx(m_tr.mean).epsilon(0.02));
     CHECK(m_sxy.mean / m_syy.mean < -0.15);  // a frictional packing resists shear
     // the mean velocity profile: linear, v_x / V = xi - 1/2. At 200 particles over a strain of 0.8
-    // the wandering of the local shear rate leaves R^2 = 0.985 (docs/accuracy.md: >= 0.99 at 1000)
+    // the wandering of the local shear rate leaves R^2 = 0.985; 0.999 needs a longer average
+    // (docs/accuracy.md: 1000 disks over a strain of 3)
     const auto rows = profiles.rows();
     double sx = 0, sy = 0, sxx = 0, sxy2 = 0, syy2 = 0;
     for (const auto& r : rows) sx += r.xi, sy += r.vx_over_v, sxx += r.xi * r.xi, sxy2 += r.xi * r.vx_over_v;

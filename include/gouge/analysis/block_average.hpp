@@ -23,6 +23,7 @@ struct BlockAverage {
     double mean = NAN;           ///< sample mean
     double std = NAN;            ///< (population) standard deviation of the samples
     double sem = NAN;            ///< standard error of the mean
+    double sem_error = NAN;      ///< the standard error of sem itself, sem / sqrt(2 (blocks − 1))
     double naive_sem = NAN;      ///< std / sqrt(n − 1): the error if the samples were independent
     double inefficiency = NAN;   ///< g = (sem / naive_sem)², samples per independent sample (≥ 1)
     std::size_t block = 0;       ///< block length (samples) of the level kept
@@ -53,6 +54,7 @@ inline BlockAverage block_average(std::vector<double> x) {
     out.block = 1;
     if (!(out.naive_sem > 0.0)) {  // a constant series
         out.sem = 0.0;
+        out.sem_error = 0.0;
         out.inefficiency = 1.0;
         out.plateau = true;
         return out;
@@ -60,6 +62,7 @@ inline BlockAverage block_average(std::vector<double> x) {
     std::size_t block = 1;
     double largest = out.naive_sem;
     std::size_t largest_block = 1;
+    std::size_t blocks = x.size(), largest_blocks = x.size();
     while (x.size() >= 4) {
         double mean = 0.0, var = 0.0;
         moments(x, mean, var);
@@ -68,11 +71,13 @@ inline BlockAverage block_average(std::vector<double> x) {
         if (s > largest) {
             largest = s;
             largest_block = block;
+            largest_blocks = x.size();
         }
         if (b * b * b > 2.0 * n0 * std::pow(s / out.naive_sem, 4)) {
             out.sem = s;
             out.block = block;
             out.plateau = true;
+            blocks = x.size();
             break;
         }
         std::vector<double> half(x.size() / 2);
@@ -83,7 +88,10 @@ inline BlockAverage block_average(std::vector<double> x) {
     if (!out.plateau) {
         out.sem = largest;  // the largest estimate seen: still a lower bound
         out.block = largest_block;
+        blocks = largest_blocks;
     }
+    // the blocks' means are nearly independent: the standard deviation of s_k (Flyvbjerg & Petersen 1989)
+    out.sem_error = out.sem / std::sqrt(2.0 * (static_cast<double>(blocks) - 1.0));
     out.inefficiency = std::max(1.0, (out.sem / out.naive_sem) * (out.sem / out.naive_sem));
     return out;
 }
