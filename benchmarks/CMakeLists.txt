@@ -23,6 +23,12 @@ if(TARGET box2d::box2d)
   target_link_libraries(gouge-bench-box2d PRIVATE gouge::gouge gouge_project_options box2d::box2d)
 endif()
 
-# micro-benchmarks: broad phase, narrow phase per shape pair, local solve per law, one sweep, a step against N
-add_executable(gouge-bench-micro bench_micro.cpp)
-target_link_libraries(gouge-bench-micro PRIVATE gouge::gouge gouge_project_options)
+# micro-benchmarks on Google Benchmark (Debian's libbenchmark-dev): broad phase, narrow phase per
+# shape pair, local solve per law, one sweep, a step against N
+find_package(benchmark QUIET CONFIG)
+if(TARGET benchmark::benchmark)
+  add_executable(gouge-bench-micro bench_micro.cpp)
+  target_link_libraries(gouge-bench-micro PRIVATE gouge::gouge gouge_project_options benchmark::benchmark)
+else()
+  message(STATUS "gouge-bench-micro: skipped (Google Benchmark not found: apt-get install libbenchmark-dev)")
+endif()
