@@ -15,6 +15,7 @@
 #include <fmt/format.h>
 
 #include "gouge/gouge.hpp"
+#include "gouge/io/command_line.hpp"
 
 namespace {
 

@@ -17,7 +17,9 @@
 #include <nlohmann/json.hpp>
 
 #include "gouge/gouge.hpp"
-#include "gouge/io/fc2d_export.hpp"
+#include "gouge/io/binary_archive.hpp"
+#include "gouge/io/command_line.hpp"
+#include "gouge/solver/fc2d_assembly.hpp"
 #include "gouge/io/png_network.hpp"
 
 namespace {

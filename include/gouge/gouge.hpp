@@ -1,7 +1,9 @@
 #pragma once
 // gouge: 2D granular mechanics by non-smooth contact dynamics (Moreau–Jean).
 // The umbrella header: everything a downstream program needs (the PNG writer,
-// gouge/io/png_network.hpp, needs cairo and is included on its own).
+// gouge/io/png_network.hpp, needs cairo and is included on its own; the
+// programs' option parser, io/command_line.hpp, and the checkpoint archive,
+// io/binary_archive.hpp, are the programs' and are included by them).
 #include "gouge/analysis/anisotropy.hpp"
 #include "gouge/analysis/block_average.hpp"
 #include "gouge/analysis/bulk_window.hpp"
@@ -21,8 +23,6 @@
 #include "gouge/core/periodic_box.hpp"
 #include "gouge/core/types.hpp"
 #include "gouge/io/atomic_file.hpp"
-#include "gouge/io/binary_archive.hpp"
-#include "gouge/io/command_line.hpp"
 #include "gouge/io/csv_writer.hpp"
 #include "gouge/io/network_picture.hpp"
 #include "gouge/io/read_file.hpp"

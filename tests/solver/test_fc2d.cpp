@@ -8,7 +8,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "gouge/io/fc2d_export.hpp"
+#include "gouge/solver/fc2d_assembly.hpp"
 #include "gouge/io/fc2d_problem.hpp"
 #include "gouge/scene/shear_cell.hpp"
 #include "gouge/solver/fc2d_solvers.hpp"

@@ -1,11 +1,7 @@
 #pragma once
-// Reading and writing 2D frictional contact problems in the text format of
-// Siconos's frictionContact_printInFile (format described in
-// ../shared/data/siconos-fc2d/README.md):
-//
-//   find r, u ∈ R^(2 nc) with u = W r + q and, per contact i,
-//   (u_n, u_t) = (u[2i], u[2i+1]), (r_n, r_t) = (r[2i], r[2i+1]) obeying
-//   Signorini–Coulomb with coefficient μ_i.
+// Reading and writing 2D frictional contact problems (solver/fc2d_problem.hpp)
+// in the text format of Siconos's frictionContact_printInFile (format
+// described in tests/data/siconos-fc2d/README.md).
 //
 // Dense (storage 0, values column-major), sparse-block (1, each block's
 // values column-major) and CSparse-printed compressed-column (2) matrices are
@@ -26,17 +22,10 @@
 #include "gouge/core/error.hpp"
 #include "gouge/io/atomic_file.hpp"
 #include "gouge/io/read_file.hpp"
+#include "gouge/solver/fc2d_problem.hpp"
 
 namespace gouge {
 
-/// One 2D frictional contact problem.
-struct Fc2dProblem {
-    int contacts = 0;                                  ///< nc
-    Eigen::SparseMatrix<double, Eigen::RowMajor> W;    ///< 2 nc × 2 nc
-    Eigen::VectorXd q;                                 ///< 2 nc
-    Eigen::VectorXd mu;                                ///< nc
-    int storage = 1;                                   ///< storage type of the file read
-};
 
 namespace detail {
 

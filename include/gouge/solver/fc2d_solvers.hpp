@@ -33,7 +33,7 @@
 #include <cmath>
 #include <string>
 
-#include "gouge/io/fc2d_problem.hpp"
+#include "gouge/solver/fc2d_problem.hpp"
 #include "gouge/law/cone_projection.hpp"
 
 namespace gouge {

@@ -1,6 +1,6 @@
 #pragma once
 // A step of a gouge scene as a Siconos 2D frictional contact problem
-// (io/fc2d_problem.hpp), so that Siconos's solvers and gouge's fc2d solvers
+// (solver/fc2d_problem.hpp; io/fc2d_problem.hpp writes it), so that Siconos's solvers and gouge's fc2d solvers
 // can solve the very problem gouge's NLGS solved.
 //
 // The problem is that of the particle–particle contacts (Signorini–Coulomb,
@@ -19,7 +19,7 @@
 #include <Eigen/Sparse>
 
 #include "gouge/core/error.hpp"
-#include "gouge/io/fc2d_problem.hpp"
+#include "gouge/solver/fc2d_problem.hpp"
 #include "gouge/solver/contact_group.hpp"
 #include "gouge/solver/nlgs.hpp"
 
