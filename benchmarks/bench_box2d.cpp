@@ -61,6 +61,7 @@ Result run_gouge(const Scene& sc, int iterations, int warm, int steps, double dt
     gouge::StepSettings st;
     st.dt = dt;
     st.alert = 0.02;
+    st.overlap_correction = 0.0;  // as in the recorded results (benchmarks/results/box2d.csv)
     st.compute_error = false;
     st.nlgs.tolerance = 1e-300;  // never exits early: exactly `iterations` sweeps
     st.nlgs.max_iterations = iterations;

@@ -46,6 +46,7 @@ int roll(const Options& o, const S& shape, double theta0, WallLaw wall_law, doub
     gouge::StepSettings st;
     st.dt = perimeter / o.velocity / static_cast<double>(o.steps);
     st.alert = 0.02 * o.radius;
+    st.overlap_correction = 0.0;  // rolling at rest on the wall: no overlap to correct
     st.nlgs.tolerance = 1e-12;
     st.nlgs.max_iterations = 1000;
     gouge::MoreauJean<S, gouge::Coulomb, WallLaw> stepper(gouge::Coulomb(0.4), wall_law, st);

@@ -19,6 +19,7 @@
 #include "gouge/gouge.hpp"
 #include "gouge/io/binary_archive.hpp"
 #include "gouge/io/command_line.hpp"
+#include "gouge/io/fc2d_problem.hpp"
 #include "gouge/solver/fc2d_assembly.hpp"
 #include "gouge/io/png_network.hpp"
 
@@ -33,6 +34,7 @@ struct Options {
     int threads = 1;
     std::string shape = "disk";
     std::string cell_kind = "walls";
+    bool restore_penetration = false;  // --restore-penetration: overlap correction 1
     int sides = 6;
     long vtk_every = 0;
     std::vector<long> fc2d_at;  // shear steps whose pair problem is written in Siconos's fc2d format
@@ -112,7 +114,7 @@ nlohmann::json trajectory_settings(const Options& o) {
     return {{"particles", c.particles}, {"dmin", c.d_min}, {"dmax", c.d_max}, {"width", c.width},
             {"pressure", c.pressure}, {"inertial-number", c.inertial_number}, {"strain", c.strain},
             {"strain-per-step", c.strain_per_step}, {"dt", c.dt}, {"theta", c.theta},
-            {"restore-penetration", c.restore_penetration}, {"overlap-correction", c.overlap_correction}, {"alert", c.alert}, {"tol", c.tolerance},
+            {"restore-penetration", o.restore_penetration}, {"overlap-correction", c.overlap_correction}, {"alert", c.alert}, {"tol", c.tolerance},
             {"max-iter", c.max_iterations}, {"wall-mass", c.wall_mass}, {"seed", c.seed}, {"mu-s", o.mu_s},
             {"mu-r", o.mu_r}, {"shape", o.shape}, {"sides", o.sides}, {"vtk-every", o.vtk_every},
             {"threads", o.threads}, {"bulk-margin", o.bulk_margin}, {"cell", o.cell_kind},
@@ -512,8 +514,8 @@ int run(const Options& o, Law law) {
     j["thickness"] = cell.thickness();
     j["dt"] = dt;
     j["theta"] = s.theta;
-    j["restore_penetration"] = s.restore_penetration;
-    j["overlap_correction"] = s.restore_penetration ? 1.0 : s.overlap_correction;
+    j["restore_penetration"] = s.overlap_correction == 1.0;
+    j["overlap_correction"] = s.overlap_correction;
     j["shear_rate"] = cell.shear_rate();
     j["target_inertial_number"] = s.inertial_number;
     j["tolerance"] = s.tolerance;
@@ -682,7 +684,7 @@ int main(int argc, char** argv) {
         .option("pdf-alpha-to", o.pdf.alpha_to, "force PDF: power-law fit range end", 1e-6, 1.0)
         .option("pdf-beta-from", o.pdf.beta_from, "force PDF: exponential fit range start", 0.0, 100.0)
         .option("pdf-beta-to", o.pdf.beta_to, "force PDF: exponential fit range end", 0.0, 100.0)
-        .flag("restore-penetration", c.restore_penetration, "gap term g/h: overlaps are pushed apart")
+        .flag("restore-penetration", o.restore_penetration, "gap term g/h: overlaps are pushed apart (--overlap-correction 1)")
         .option("overlap-correction", c.overlap_correction,
                 "beta in [0, 1]: overlaps enter the gap term as beta g/h (0: left alone; 1: --restore-penetration)", 0.0, 1.0)
         .flag("quiet", o.quiet, "no progress lines");
@@ -692,6 +694,11 @@ int main(int argc, char** argv) {
         c.seed = static_cast<std::uint64_t>(seed);
         c.threads = o.threads;
         c.lees_edwards = o.cell_kind == "lees-edwards";
+        if (o.restore_penetration) {
+            if (cli.given("overlap-correction") && c.overlap_correction != 1.0)
+                throw gouge::UsageError("--restore-penetration is --overlap-correction 1; give one of them");
+            c.overlap_correction = 1.0;
+        }
         if (c.d_min > c.d_max) throw gouge::UsageError("--dmin (" + fmt::format("{}", c.d_min) +
                                                        ") must not exceed --dmax (" + fmt::format("{}", c.d_max) + ")");
         if (o.out.empty()) throw gouge::UsageError("--out: the output directory must not be empty");

@@ -16,7 +16,7 @@ void check_cell(Law law, std::size_t n, double strain, bool restore, double over
     s.particles = n;
     s.strain = strain;
     s.seed = 3;
-    s.restore_penetration = restore;
+    if (restore) s.overlap_correction = 1.0;  // the gap term g/h
     ShearCell<Disk, Law> cell(s, law);
     cell.compact();
     REQUIRE(cell.compacted());

@@ -18,6 +18,7 @@ StepSettings tight(double dt) {
     StepSettings s;
     s.dt = dt;
     s.alert = 0.05;
+    s.overlap_correction = 0.0;  // the closed forms below are for the gap term max(g, 0)/h
     s.nlgs.tolerance = 1e-13;
     s.nlgs.max_iterations = 200000;
     return s;

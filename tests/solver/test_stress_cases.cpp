@@ -22,6 +22,7 @@ StepSettings tight(double dt, int cap = 200000) {
     StepSettings s;
     s.dt = dt;
     s.alert = 0.05;
+    s.overlap_correction = 0.0;  // the cases below are for the gap term max(g, 0)/h
     s.nlgs.tolerance = 1e-12;
     s.nlgs.max_iterations = cap;
     return s;
@@ -118,7 +119,7 @@ TEST_CASE("Coincident centres: finite unit normals, and a step that does not pro
     sys.add_wall(HorizontalWall{0.0, 1.0, 0.0});
     sys.gravity = {0.0, -10.0};
     StepSettings st = tight(1e-3, 10000);
-    st.restore_penetration = true;
+    st.overlap_correction = 1.0;
     MoreauJean<Disk, Coulomb, Coulomb> stepper(Coulomb(0.4), Coulomb(0.4), st);
     for (int s = 0; s < 200; ++s) stepper.step(sys);
     for (std::size_t i = 0; i < 2; ++i) {

@@ -52,9 +52,8 @@ struct ShearCellSettings {
     double strain_per_step = 2e-4;   ///< Δγ per step (sets h = Δγ / γ̇) when dt is 0
     double dt = 0.0;                 ///< time step; 0: from strain_per_step
     double theta = 0.5;              ///< θ of the Moreau–Jean scheme
-    bool restore_penetration = false;  ///< gap term g/h (pushes overlaps apart) instead of max(g, 0)/h
-    double overlap_correction = 0.05;  ///< β: overlaps enter the gap term as β g/h (when not restore_penetration);
-                                       ///< 0 lets them drift (10-25 % of d for triangles and squares at γ = 2)
+    double overlap_correction = 0.05;  ///< β: overlaps enter the gap term as β g/h (1: g/h, pushed apart in
+                                       ///< one step; 0 lets them drift, 10-25 % of d for triangles and squares at γ = 2)
     double alert = 0.02;             ///< alert distance / d
     double tolerance = 1.666e-4;     ///< NLGS tolerance (quad norm)
     int max_iterations = 2000;       ///< NLGS iteration cap
@@ -148,7 +147,7 @@ public:
     int compact(const std::function<void(int, double)>& progress = {}) {
         StepSettings st = step_settings();
         st.threads = 1;
-        st.restore_penetration = true;
+        st.overlap_correction = 1.0;  // overlaps of the loose packing pushed apart at once
         st.alert = std::max(5.0 * s_.alert, 0.2);  // the wall falls a quarter of it per step
         st.dt = compaction_dt * std::sqrt(s_.density / s_.pressure);  // independent of the shear's h
         st.nlgs.tolerance = s_.compaction_tolerance > 0.0 ? s_.compaction_tolerance : s_.tolerance;
@@ -369,7 +368,6 @@ private:
         StepSettings st;
         st.dt = dt_;
         st.theta = s_.theta;
-        st.restore_penetration = s_.restore_penetration;
         st.overlap_correction = s_.overlap_correction;
         st.threads = s_.threads;
         st.alert = s_.alert;

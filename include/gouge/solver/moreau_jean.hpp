@@ -49,8 +49,7 @@ struct StepSettings {
     double dt = 1e-3;                  ///< time step h
     double theta = 0.5;                ///< θ ∈ [0.5, 1]
     double alert = 0.01;               ///< alert distance of the detection
-    bool restore_penetration = false;  ///< gap term g/h instead of max(g, 0)/h (overlap_correction 1)
-    double overlap_correction = 0.0;   ///< β of the gap term β g/h of overlaps when not restore_penetration
+    double overlap_correction = 0.05;  ///< β of the gap term β g/h of overlaps (0: max(g, 0)/h; 1: g/h)
     bool compute_error = true;         ///< natural-map error every step
     NlgsSettings nlgs;                 ///< tolerance and cap
     int threads = 1;                   ///< NLGS threads (parallel_nlgs.hpp; 1: the serial sweep)
@@ -201,7 +200,7 @@ private:
     // g/h); the rows across a Lees–Edwards boundary carry the height's mass.
     void build_rows(const System<S>& sys, StepReport& rep) {
         const double h = settings_.dt;
-        const double beta = settings_.restore_penetration ? 1.0 : settings_.overlap_correction;
+        const double beta = settings_.overlap_correction;
         pairs_.build_rows(pair_law_, sys.motion, h, beta);
         walls_.build_rows(wall_law_, sys.motion, h, beta);
         images_.build_rows(pair_law_, sys.motion, h, beta);
