@@ -408,28 +408,20 @@ int run(const Options& o, Law law) {
     nlohmann::json j;
     j["status"] = status;
     if (!message.empty()) j["message"] = message;
-    j["q_over_p"] = stat("qp");
-    j["solid_fraction"] = stat("nu");
-    j["coordination"] = stat("z");
-    j["coordination_backbone"] = stat("zb");
-    j["floating_fraction"] = stat("fl");
-    j["inertial_number"] = stat("inum");
-    j["kinetic_energy"] = stat("ke");
+    // the summary's key of each recorded series
+    for (const auto& [key, recorded] : std::initializer_list<std::pair<const char*, const char*>>{
+             {"q_over_p", "qp"}, {"solid_fraction", "nu"}, {"coordination", "z"}, {"coordination_backbone", "zb"},
+             {"floating_fraction", "fl"}, {"inertial_number", "inum"}, {"kinetic_energy", "ke"},
+             {"sigma_yy", "syy"}, {"sigma_xy", "sxy"}, {"wall_sigma_yy", "wsyy"}, {"wall_sigma_xy", "wsxy"},
+             {"asymmetry", "asym"}, {"sigma_xx", "sxx"}, {"sigma_yx", "syx"}, {"principal_angle", "angle"},
+             {"natural_map_error", "err"}})
+        j[key] = stat(recorded);
     {  // growth of the kinetic energy: mean over the last quarter of the strain / mean over the middle half
         const double late = gouge::statistics_from(series["strain"], series["ke"], 0.75 * s.strain).mean;
         const double middle = gouge::statistics_from(series["strain"], series["ke"], 0.25 * s.strain, 0.75 * s.strain).mean;
         j["kinetic_energy_growth"] = middle > 0.0 ? late / middle : NAN;
     }
-    j["sigma_yy"] = stat("syy");
-    j["sigma_xy"] = stat("sxy");
-    j["wall_sigma_yy"] = stat("wsyy");
-    j["wall_sigma_xy"] = stat("wsxy");
-    j["asymmetry"] = stat("asym");
-    j["sigma_xx"] = stat("sxx");
-    j["sigma_yx"] = stat("syx");
     j["asymmetry_of_mean_stress"] = asymmetry_of_means("sxy", "syx", "dxy");
-    j["principal_angle"] = stat("angle");
-    j["natural_map_error"] = stat("err");
     // the anisotropies of the series whose keys start with `p` ("": the whole cell, "b_": the bulk)
     auto anisotropy_json = [&](const std::string& p) {
         auto s3 = [&](const char* tail) { return stat((p + tail).c_str()); };
