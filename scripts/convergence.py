@@ -67,7 +67,7 @@ def reference(rows, material):
     """[the reference run of a material]: its smallest step at the other defaults
     (empty if it has none)."""
     mine = [r for r in rows if r["material"] == material and r["theta"] == DEFAULT["theta"] and
-            r["beta"] == DEFAULT["beta"] and r["tol"] == DEFAULT["tol"]]
+            r["beta"] == DEFAULT["beta"] and r["tol"] == DEFAULT["tol"] and r["status"] == "completed"]
     return [min(mine, key=lambda r: r["step"])] if mine else []
 
 
@@ -105,9 +105,9 @@ def read(args, material, r):
            "cost_updates_per_strain": j["contact_updates_per_second"] * j["step_seconds"] / max(j["strain"], 1e-12)}
     pairs = {"q_over_p": b["q_over_p"], "solid_fraction": b["solid_fraction"], "coordination": b["coordination"],
              "a_c": b["anisotropy"]["a_c"], "a_n": b["anisotropy"]["a_n"], "a_t": b["anisotropy"]["a_t"]}
-    for k, v in pairs.items():
-        row[k] = v["mean"]
-        row[k + "_sem"] = v["sem"]
+    for k, v in pairs.items():  # a failed run's statistics may be null
+        row[k] = v["mean"] if v["mean"] is not None else float("nan")
+        row[k + "_sem"] = v["sem"] if v["sem"] is not None else float("nan")
     row["alpha"] = b["pdf"]["alpha"]
     row["beta_pdf"] = b["pdf"]["beta"]
     row["alpha_sem"] = row["beta_pdf_sem"] = float("nan")
@@ -156,7 +156,7 @@ def main():
             if not ref:
                 r["within_1se"] = ""
                 continue
-            ok = True
+            ok = r["status"] == "completed"  # a run its guard stopped is not a point
             r["reference_step"] = ref[0]["step"]
             for k in ["q_over_p", "solid_fraction"]:
                 se = math.hypot(r[k + "_sem"], ref[0][k + "_sem"])
@@ -174,6 +174,12 @@ def main():
         f.write("| material | Δγ | θ | β | tol | q/p | ν | z | a_c | a_n | a_t | α | β_pdf | it/step | max overlap | s | ≤1 SE |\n")
         f.write("|" + "---|" * 17 + "\n")
         for r in rows:
+            if r["status"] != "completed":
+                f.write(f"| {r['material']} | {r['step']:g} | {r['theta']:g} | {r['beta']:g} | {r['tol']:g} | "
+                        f"{r['status']}: stopped by its guard (largest overlap {r['max_overlap']:.3f} d) |" +
+                        " |" * 7 + f" {r['iterations_per_step']:.0f} | {r['max_overlap']:.4f} | "
+                        f"{r['wall_seconds']:.0f} | False |\n")
+                continue
             f.write(f"| {r['material']} | {r['step']:g} | {r['theta']:g} | {r['beta']:g} | {r['tol']:g} | "
                     f"{r['q_over_p']:.3f} ± {r['q_over_p_sem']:.3f} | {r['solid_fraction']:.4f} ± "
                     f"{r['solid_fraction_sem']:.4f} | {r['coordination']:.3f} ± {r['coordination_sem']:.3f} | "
@@ -191,7 +197,7 @@ def main():
             for series_theta in ([0.5, 0.75, 1.0] if p == "step" else [None]):
                 sel = []
                 for r in rows:
-                    if r["material"] != m:
+                    if r["material"] != m or r["status"] != "completed":
                         continue
                     others = {q: DEFAULT[q] for q, _, _ in params if q != p}
                     if p == "step":
@@ -235,7 +241,7 @@ def cost_accuracy_figure(args, rows, materials):
     fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
     markers = {"step": "o", "theta": "s", "beta": "^", "tol": "D", "default": "*"}
     for m in materials:
-        mine = [r for r in rows if r["material"] == m and "q_over_p_minus_ref" in r]
+        mine = [r for r in rows if r["material"] == m and "q_over_p_minus_ref" in r and r["status"] == "completed"]
         for r in mine:
             varied = [k for k in ("theta", "beta", "tol") if r[k] != DEFAULT[k]]
             kind = varied[0] if varied else ("step" if r["step"] != DEFAULT["step"] else "default")
