@@ -56,11 +56,7 @@ struct ContactGroup {
     [[nodiscard]] std::size_t size() const { return rows.size(); }
     /// Removes every contact.
     void clear() {
-        rows.clear();
-        branch.clear();
-        gap.clear();
-        key.clear();
-        manifold.clear();
+        clear_rows();
         manifolds.clear();
     }
 
@@ -70,11 +66,7 @@ struct ContactGroup {
     /// alone; 1: g/h, they are removed in one step; in between, a fraction β
     /// per step, as Baumgarte's stabilisation does).
     void build_rows(const L& law, const std::vector<BodyMotion>& motion, double h, double overlap_correction) {
-        rows.clear();
-        branch.clear();
-        gap.clear();
-        key.clear();
-        manifold.clear();
+        clear_rows();
         for (std::size_t id = 0; id < manifolds.size(); ++id) {
             const ContactManifold& m = manifolds[id];
             for (int k = 0; k < m.count; ++k) {
@@ -117,7 +109,40 @@ struct ContactGroup {
         reorder(manifold);
     }
 
+
+    /// The impulses by contact key, sorted by key: all the next step's warm
+    /// start needs of this one (24 or 32 bytes a contact, not the row's 128+).
+    using Impulses = std::vector<std::pair<std::uint64_t, LocalVector<L::dofs>>>;
+    void impulses_by_key(Impulses& out) const {
+        out.resize(rows.size());
+        for (std::size_t c = 0; c < rows.size(); ++c) out[c] = {key[c], rows[c].R};
+        std::sort(out.begin(), out.end());  // keys are unique; ties would be ordered by R: deterministic
+    }
+
+    /// Sets the impulses of contacts present in `previous` (same key) to their
+    /// values there; the others start at zero. Returns how many were found.
+    std::size_t warm_start_from(const Impulses& previous) {
+        std::size_t found = 0;
+        for (std::size_t c = 0; c < rows.size(); ++c) {
+            auto it = std::lower_bound(previous.begin(), previous.end(), key[c],
+                                       [](const auto& e, std::uint64_t k) { return e.first < k; });
+            if (it != previous.end() && it->first == key[c]) {
+                rows[c].R = it->second;
+                ++found;
+            }
+        }
+        return found;
+    }
+
 private:
+    // the rows and their cold data, not the manifolds
+    void clear_rows() {
+        rows.clear();
+        branch.clear();
+        gap.clear();
+        key.clear();
+        manifold.clear();
+    }
     void add_row(const ContactFrame& f, const L& law, const std::vector<BodyMotion>& motion, double h,
                  double overlap_correction) {
         ContactRow<L::dofs> r;
@@ -146,32 +171,6 @@ private:
         branch.push_back(f.branch);
         gap.push_back(f.gap);
         key.push_back(contact_key(f.i, f.j, f.feature));
-    }
-
-public:
-
-    /// The impulses by contact key, sorted by key: all the next step's warm
-    /// start needs of this one (24 or 32 bytes a contact, not the row's 128+).
-    using Impulses = std::vector<std::pair<std::uint64_t, LocalVector<L::dofs>>>;
-    void impulses_by_key(Impulses& out) const {
-        out.resize(rows.size());
-        for (std::size_t c = 0; c < rows.size(); ++c) out[c] = {key[c], rows[c].R};
-        std::sort(out.begin(), out.end());  // keys are unique; ties would be ordered by R: deterministic
-    }
-
-    /// Sets the impulses of contacts present in `previous` (same key) to their
-    /// values there; the others start at zero. Returns how many were found.
-    std::size_t warm_start_from(const Impulses& previous) {
-        std::size_t found = 0;
-        for (std::size_t c = 0; c < rows.size(); ++c) {
-            auto it = std::lower_bound(previous.begin(), previous.end(), key[c],
-                                       [](const auto& e, std::uint64_t k) { return e.first < k; });
-            if (it != previous.end() && it->first == key[c]) {
-                rows[c].R = it->second;
-                ++found;
-            }
-        }
-        return found;
     }
 };
 
