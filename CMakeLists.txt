@@ -13,6 +13,7 @@ include(CMakePackageConfigHelpers)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(fmt 9 REQUIRED)
 find_package(Boost 1.74 REQUIRED)  # Graph and Geometry are header-only
+find_package(OpenMP REQUIRED COMPONENTS CXX)  # the threads of the strip NLGS (GCC: libgomp)
 
 # --- the header-only library: no warning flags on the INTERFACE target ---
 add_library(gouge INTERFACE)
@@ -21,7 +22,7 @@ target_compile_features(gouge INTERFACE cxx_std_20)
 target_include_directories(gouge INTERFACE
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(gouge INTERFACE Eigen3::Eigen fmt::fmt Boost::headers)
+target_link_libraries(gouge INTERFACE Eigen3::Eigen fmt::fmt Boost::headers OpenMP::OpenMP_CXX)
 
 # --- flags for gouge's own programs and tests ---
 add_library(gouge_project_options INTERFACE)

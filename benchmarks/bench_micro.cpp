@@ -4,7 +4,8 @@
 //   narrow/PAIR              collide() per shape pair (disk, 3-, 4-, 6-, 8-gon, walls): s_per_pair
 //   broad/disk/N             CellGrid build + pair enumeration: s_per_particle
 //   local/LAW                the exact local solve per law: s_per_solve
-//   sweep/CELL/threads:T     one NLGS sweep over a sheared cell's contacts: s_per_contact
+//   sweep/CELL/HOW           one NLGS sweep over a sheared cell's contacts: s_per_contact
+//                            (HOW: contact-order, or strips/threads:T)
 //   step/disk-tiled/N/threads:T  one full step (the stages' fractions, iterations,
 //                            heap bytes per particle: system and stepper at their capacities)
 //
@@ -176,7 +177,8 @@ void local_solves(benchmark::State& state, const Group& g, const std::vector<gou
     state.counters["s_per_solve"] = per_item(static_cast<double>(problems.size()));
 }
 
-/// One NLGS sweep (serial, or one parallel iteration on 2 threads) per contact.
+/// One NLGS sweep per contact: in contact order (threads 0), or on the
+/// strips of the cell's schedule with T threads.
 template <class Cell>
 void sweeps(benchmark::State& state, const Cell& (*cell_of)(), int threads) {
     const Cell& cell = cell_of();
@@ -188,19 +190,18 @@ void sweeps(benchmark::State& state, const Cell& (*cell_of)(), int threads) {
     ns.tolerance = 1e-300;  // never converges: every call makes exactly max_iterations sweeps
     ns.max_iterations = 100;
     auto m = sys.motion;
-    if (threads == 1) {
+    if (threads == 0) {
         for (auto _ : state) (void)gouge::nlgs(std::span<gouge::BodyMotion>(m), ns, pairs, walls);
     } else {
-        gouge::ThreadTeam team(threads);
-        const auto sched = gouge::strip_schedule(threads, std::span<const gouge::Pose>(sys.pose),
-                                                 std::span<const gouge::BodyMotion>(sys.motion), sys.box,
-                                                 2.0 * 0.6 + 0.01, pairs, walls);
-        if (!sched.usable) {
+        const int strips = gouge::strip_count(sys.box.width, cell.settings().d_max + cell.settings().alert);
+        const auto sched = gouge::strip_schedule(strips, std::span<const gouge::Pose>(sys.pose),
+                                                 std::span<const gouge::BodyMotion>(sys.motion), sys.box, pairs, walls);
+        if (!sched.usable()) {
             state.SkipWithError("the cell is too narrow for the strips");
             return;
         }
         for (auto _ : state)
-            (void)gouge::parallel_nlgs(team, sched, std::span<gouge::BodyMotion>(m), ns, pairs, walls);
+            (void)gouge::strip_nlgs(sched, threads, std::span<gouge::BodyMotion>(m), ns, pairs, walls);
     }
     state.counters["s_per_contact"] = per_item(contacts * ns.max_iterations);
 }
@@ -257,12 +258,12 @@ void register_all(long max_particles) {
     RegisterBenchmark("local/rough-wall", [](benchmark::State& s) {
         local_solves<gouge::RoughWall>(s, disk_cell().stepper().wall_contacts(), disk_cell().system().motion);
     });
-    for (int threads : {1, 2}) {
-        RegisterBenchmark(fmt::format("sweep/disk-coulomb/threads:{}", threads).c_str(), sweeps<DiskCell>, &disk_cell,
-                          threads)
+    for (int threads : {0, 1, 2}) {  // 0: in contact order; T: on the strips with T threads
+        const std::string how = threads == 0 ? std::string("contact-order") : fmt::format("strips/threads:{}", threads);
+        RegisterBenchmark(fmt::format("sweep/disk-coulomb/{}", how).c_str(), sweeps<DiskCell>, &disk_cell, threads)
             ->UseRealTime();
-        RegisterBenchmark(fmt::format("sweep/disk-rolling/threads:{}", threads).c_str(), sweeps<RollingCell>,
-                          &rolling_cell, threads)
+        RegisterBenchmark(fmt::format("sweep/disk-rolling/{}", how).c_str(), sweeps<RollingCell>, &rolling_cell,
+                          threads)
             ->UseRealTime();
     }
     for (int k : {1, 3, 10, 30, 100}) {

@@ -108,7 +108,7 @@ constexpr std::uint64_t checkpoint_magic = 0x31544b4345484347ull;  // "GCHECKT1"
 constexpr std::uint32_t checkpoint_version = 3;  // 3: eight stage times
 
 /// The options that decide the trajectory and its sampling: a resumed run must
-/// be given the same.
+/// be given the same (not --threads: any count gives the same trajectory).
 nlohmann::json trajectory_settings(const Options& o) {
     const auto& c = o.cell;
     return {{"particles", c.particles}, {"dmin", c.d_min}, {"dmax", c.d_max}, {"width", c.width},
@@ -117,7 +117,7 @@ nlohmann::json trajectory_settings(const Options& o) {
             {"restore-penetration", o.restore_penetration}, {"overlap-correction", c.overlap_correction}, {"alert", c.alert}, {"tol", c.tolerance},
             {"max-iter", c.max_iterations}, {"wall-mass", c.wall_mass}, {"seed", c.seed}, {"mu-s", o.mu_s},
             {"mu-r", o.mu_r}, {"shape", o.shape}, {"sides", o.sides}, {"vtk-every", o.vtk_every},
-            {"threads", o.threads}, {"bulk-margin", o.bulk_margin}, {"cell", o.cell_kind},
+            {"bulk-margin", o.bulk_margin}, {"cell", o.cell_kind},
             {"profile-classes", o.profile_classes}, {"version", gouge::version_string}};
 }
 
@@ -650,7 +650,7 @@ int main(int argc, char** argv) {
         .option("max-iter", c.max_iterations, "NLGS iteration cap", 1, 100000000)
         .option("wall-mass", c.wall_mass, "mass of the top wall, or of the Lees-Edwards cell's height (0: rho L d)", 0.0, 1e12)
         .option("seed", seed, "random seed", 0, std::numeric_limits<long long>::max())
-        .option("threads", o.threads, "NLGS threads (strips of the cell; deterministic for a given count)", 1, 64)
+        .option("threads", o.threads, "OpenMP threads of the NLGS strip sweep (any count gives the same trajectory)", 1, 64)
         .option("shape", o.shape, "particle shape", {"disk", "polygon"})
         .option("cell", o.cell_kind, "the cell: rough walls (the study's), or wall-free Lees-Edwards",
                 {"walls", "lees-edwards"})

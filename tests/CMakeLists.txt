@@ -21,7 +21,8 @@ add_executable(gouge-tests
 target_link_libraries(gouge-tests PRIVATE gouge::gouge gouge_project_options Catch2::Catch2)
 target_include_directories(gouge-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # support/
 target_compile_definitions(gouge-tests PRIVATE GOUGE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
-catch_discover_tests(gouge-tests)
+# OpenMP threads that outnumber the cores (ctest -j runs tests side by side) sleep at barriers at once
+catch_discover_tests(gouge-tests PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=passive")
 
 if(TARGET gouge-shear)
   add_test(NAME cli.bad_options COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:gouge-shear>)
@@ -35,14 +36,14 @@ if(TARGET gouge-shear)
   else()
     set(reference_build OFF)
   endif()
+  # the trajectory is the scene's, whatever the thread count: 1 and 2 threads must both give the recorded hash
   add_test(NAME determinism.state_hash_2_threads COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gouge-shear>
-           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/determinism-2 -DREFERENCE_BUILD=OFF -DTHREADS=2
-           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.cmake)
-  # two NLGS threads want both cores to themselves (spinning barriers)
-  set_tests_properties(determinism.state_hash_2_threads PROPERTIES RUN_SERIAL TRUE)
+           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/determinism-2 -DREFERENCE_BUILD=${reference_build} -DTHREADS=2
+           -DRECORDED=b9e344cc0a9d6238 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.cmake)
+  set_tests_properties(determinism.state_hash_2_threads PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=passive")
   add_test(NAME determinism.state_hash COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gouge-shear>
            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/determinism -DREFERENCE_BUILD=${reference_build} -DTHREADS=1
-           -DRECORDED=85e76f0071f018fd -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.cmake)
+           -DRECORDED=b9e344cc0a9d6238 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.cmake)
   add_test(NAME physics.bands COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/physics_bands.sh $<TARGET_FILE:gouge-shear>
            ${CMAKE_CURRENT_SOURCE_DIR}/data/physics_bands.json ${CMAKE_CURRENT_BINARY_DIR}/physics-bands)
   add_test(NAME cli.small_run_lees_edwards COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gouge-shear>

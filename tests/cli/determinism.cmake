@@ -1,13 +1,15 @@
-# Determinism: the same seed, build and thread count give the same trajectory
-# (run with THREADS = 1 and 2: the parallel NLGS's partition depends on the
-# thread count only, never on timing).
+# Determinism: the same seed and build give the same trajectory, whatever the
+# thread count (run with THREADS = 1 and 2: the NLGS's strips are fixed by the
+# scene, solver/strip_schedule.hpp, and the norms are summed in block order).
+# The recorded hash is a change detector, not a physics test: the physics
+# bands (physics_bands.cmake) are the regression tests of the results.
 # Two runs of gouge-shear must end with the same state_hash (an FNV-1a hash of
 # every pose, velocity and wall position), and, on the reference build, with
 # the recorded one below.
 #
 # When the recorded value may legitimately change: any change of the
 # algorithm or of its defaults (detection, contact order, NLGS sweep, time
-# step, compaction), of the compiler, its version or flags (-O level,
+# step, compaction, the strips of the NLGS sweep), of the compiler, its version or flags (-O level,
 # -march, FMA contraction), of Eigen or of libm. Such a change must be made
 # on purpose: rerun this test, check the physics tests still pass, and record
 # the new value with the commit that changes it.
@@ -26,7 +28,7 @@ if(NOT hash_a STREQUAL hash_b)
   message(FATAL_ERROR "two identical runs differ: ${hash_a} and ${hash_b}")
 endif()
 message(STATUS "state hash ${hash_a}")
-if(REFERENCE_BUILD AND THREADS EQUAL 1)
+if(REFERENCE_BUILD)
   if(NOT hash_a STREQUAL recorded_hash)
     message(FATAL_ERROR "state hash ${hash_a} differs from the recorded ${recorded_hash} (see the comment in "
                         "tests/cli/determinism.cmake for when that is legitimate)")

@@ -171,8 +171,8 @@ TEST_CASE("A jammed packing sheared fast: the run either converges or the guard 
     }
 }
 
-TEST_CASE("Parallel NLGS: strips partition the contacts; 2 threads converge like 1 and repeat exactly", "[solver][parallel]") {
-    // a sheared cell's contacts, solved from the same state with 1 and 2 threads
+TEST_CASE("Strip NLGS: the blocks partition the contacts; 1 and 2 threads give the same bits", "[solver][parallel]") {
+    // a sheared cell's contacts, scheduled on the strips its width allows
     ShearCellSettings s;
     s.particles = 300;
     s.strain = 0.01;
@@ -183,49 +183,75 @@ TEST_CASE("Parallel NLGS: strips partition the contacts; 2 threads converge like
     const auto& sys = cell.system();
     const auto& pairs = cell.stepper().pair_contacts();
     const auto& walls = cell.stepper().wall_contacts();
-    const auto sched = strip_schedule(2, std::span<const Pose>(sys.pose), std::span<const BodyMotion>(sys.motion), sys.box, 2.0 * 1.2 + 0.02, pairs, walls);
-    REQUIRE(sched.usable);
+    const double reach = 2.0 * 1.2 + 0.02;
+    const int strips = strip_count(sys.box.width, reach);
+    INFO("width " << sys.box.width << ", strips " << strips);
+    REQUIRE(strips >= 4);
+    CHECK(strips % 4 == 0);
+    CHECK(sys.box.width / strips > reach);
+    CHECK(sys.box.width / (strips + 4) <= reach);  // the largest multiple of 4 that fits
+    CHECK(strip_count(3.9 * reach, reach) == 0);
+    CHECK(strip_count(1000.0 * reach, reach) == 64);
+    const auto sched = strip_schedule(strips, std::span<const Pose>(sys.pose), std::span<const BodyMotion>(sys.motion),
+                                      sys.box, pairs, walls);
+    REQUIRE(sched.usable());
+    CHECK(sched.block_count(0) == static_cast<std::size_t>(strips / 2));
+    CHECK(sched.block_count(1) == static_cast<std::size_t>(strips / 2));
+    CHECK(sched.block_count(2) == 1);  // the free top wall
     std::size_t listed = 0;
-    for (const auto& phase : sched.lists)
-        for (const auto& thread : phase)
-            for (const auto& group : thread) listed += group.size();
+    for (const auto& phase : sched.blocks)
+        for (const auto& block : phase)
+            for (const auto& group : block) listed += group.size();
     for (const auto& group : sched.serial) listed += group.size();
     CHECK(listed == pairs.size() + walls.size());     // every contact exactly once
     CHECK(sched.serial[0].empty());                   // no pair contact spans more than two strips
     CHECK(sched.serial[1].empty());                   // no particle touches both walls
-    // the fixed bottom wall's contacts go with their particle's strip, the free top wall's to one thread
+    // the fixed bottom wall's contacts go with their particle's strip, the free top wall's to its block
     const std::uint32_t bottom = sys.wall_body(0), top = sys.wall_body(1);
     REQUIRE(sched.fixed[bottom]);
     REQUIRE_FALSE(sched.fixed[top]);
-    std::size_t bottom_in_phase0 = 0, top_in_phase2 = 0;
-    for (int t = 0; t < 2; ++t) {
-        for (auto c : sched.lists[0][t][1]) bottom_in_phase0 += walls.rows[c].j == bottom;
-        for (auto c : sched.lists[2][t][1]) top_in_phase2 += walls.rows[c].j == top;
-    }
+    std::size_t bottom_in_phase0 = 0;
+    for (const auto& block : sched.blocks[0])
+        for (auto c : block[1]) bottom_in_phase0 += walls.rows[c].j == bottom;
     std::size_t on_bottom = 0;
     for (const auto& r : walls.rows) on_bottom += r.j == bottom;
     CHECK(bottom_in_phase0 == on_bottom);
-    CHECK(top_in_phase2 == walls.size() - on_bottom);
-    // no two threads of one phase write a body (a fixed wall is never written: each thread has a copy)
-    for (int p = 0; p < 3; ++p) {
+    CHECK(sched.blocks[2][0][1].size() == walls.size() - on_bottom);
+    // no two blocks of one phase write a body (a fixed wall is never written: each block has a copy)
+    for (int p = 0; p < StripSchedule::phases; ++p) {
         std::vector<int> owner(sys.motion.size(), -1);
-        for (int t = 0; t < 2; ++t) {
+        for (std::size_t k = 0; k < sched.block_count(p); ++k) {
             auto claim = [&](std::uint32_t b) {
                 if (sched.fixed[b]) return;
-                REQUIRE((owner[b] == -1 || owner[b] == t));
-                owner[b] = t;
+                REQUIRE((owner[b] == -1 || owner[b] == static_cast<int>(k)));
+                owner[b] = static_cast<int>(k);
             };
-            for (auto c : sched.lists[p][t][0]) {
+            for (auto c : sched.blocks[p][k][0]) {
                 claim(pairs.rows[c].i);
                 claim(pairs.rows[c].j);
             }
-            for (auto c : sched.lists[p][t][1]) {
+            for (auto c : sched.blocks[p][k][1]) {
                 claim(walls.rows[c].i);
                 claim(walls.rows[c].j);
             }
         }
     }
-    // the same shear with 1 and 2 threads (and with 2 once more): iterations, accuracy, repeatability
+    // one solve from the same state on 1, 2 and 3 threads: the same impulses and velocities, bit for bit
+    auto solve = [&](int threads) {
+        auto p = pairs;
+        auto w = walls;
+        auto m = sys.motion;
+        NlgsSettings ns;
+        ns.max_iterations = 50;
+        const NlgsResult r = strip_nlgs(sched, threads, std::span<BodyMotion>(m), ns, p, w);
+        std::uint64_t h = fnv1a(m.data(), m.size() * sizeof(BodyMotion), fnv1a_basis);
+        for (const auto& row : p.rows) h = fnv1a(row.R.data(), sizeof row.R, h);
+        for (const auto& row : w.rows) h = fnv1a(row.R.data(), sizeof row.R, h);
+        return std::make_pair(r.iterations, h);
+    };
+    CHECK(solve(1) == solve(2));
+    CHECK(solve(1) == solve(3));
+    // the same shear with 1 and 2 threads (and with 2 once more): the same trajectory, bit for bit
     auto shear = [&](int threads) {
         ShearCellSettings t = s;
         t.threads = threads;
@@ -245,11 +271,23 @@ TEST_CASE("Parallel NLGS: strips partition the contacts; 2 threads converge like
     };
     const auto [i1, c1, e1, h1] = shear(1);
     const auto [i2, c2, e2, h2] = shear(2);
-    const auto [i3, c3, e3, h3] = shear(2);
     INFO("iterations per step: 1 thread " << i1 << ", 2 threads " << i2 << "; worst error " << e1 << ", " << e2);
-    CHECK(c2 >= c1 - 0.05);
-    CHECK(i2 < 1.5 * i1);  // Gauss-Seidel's convergence kept
-    CHECK(e2 < 10 * e1);
-    CHECK(h2 == h3);      // the same thread count repeats bit for bit (1 and 2 threads may differ:
-                          // the partition changes the sweep order)
+    CHECK(h1 == h2);  // the schedule is the scene's: the thread count changes nothing
+    CHECK(i1 == i2);
+    CHECK(e1 == e2);
+    // from the same state, the strips keep Gauss-Seidel's convergence against one sweep in contact order
+    auto iterations_to_tolerance = [&](bool on_strips) {
+        auto p = pairs;
+        auto w = walls;
+        auto m = sys.motion;
+        NlgsSettings ns;
+        ns.max_iterations = 5000;
+        const NlgsResult r = on_strips ? strip_nlgs(sched, 2, std::span<BodyMotion>(m), ns, p, w)
+                                       : nlgs(std::span<BodyMotion>(m), ns, p, w);
+        CHECK(r.converged);
+        return r.iterations;
+    };
+    const int on_strips = iterations_to_tolerance(true), in_order = iterations_to_tolerance(false);
+    INFO("iterations from one state: strips " << on_strips << ", contact order " << in_order);
+    CHECK(on_strips < 1.5 * in_order);
 }

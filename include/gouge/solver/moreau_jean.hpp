@@ -24,7 +24,6 @@
 // the bottom come back through the other side with the images' velocity
 // subtracted or added (Lees & Edwards 1972).
 #include <chrono>
-#include <memory>
 #include <cmath>
 #include <string>
 #include <type_traits>
@@ -52,7 +51,9 @@ struct StepSettings {
     double overlap_correction = 0.05;  ///< β of the gap term β g/h of overlaps (0: max(g, 0)/h; 1: g/h)
     bool compute_error = true;         ///< natural-map error every step
     NlgsSettings nlgs;                 ///< tolerance and cap
-    int threads = 1;                   ///< NLGS threads (parallel_nlgs.hpp; 1: the serial sweep)
+    bool strips = true;                ///< sweep on the strips of strip_schedule.hpp where the cell is wide enough
+                                       ///< (false: one sweep in contact order)
+    int threads = 1;                   ///< OpenMP threads of the strip sweep (parallel_nlgs.hpp): any count, same bits
 
     /// Throws gouge::Error naming the first invalid setting.
     void validate() const {
@@ -244,26 +245,24 @@ private:
             apply_impulses(ImageContacts<PairLaw>{images_, le->body}, std::span<BodyMotion>(sys.motion));
     }
 
-    // Stage 5: NLGS (nlgs.hpp) to tolerance or cap, on the strips of
-    // parallel_nlgs.hpp when there are threads; a Lees–Edwards cell's on one
-    // thread (the strips do not wrap in y yet).
+    // Stage 5: NLGS (nlgs.hpp) to tolerance or cap, swept on the strips of
+    // strip_schedule.hpp when the cell is wide enough (on settings_.threads
+    // threads, parallel_nlgs.hpp: the same bits for any thread count); a
+    // Lees–Edwards cell's in contact order (the strips do not wrap in y yet).
     void solve(System<S>& sys, StepReport& rep) {
         const std::span<BodyMotion> motion(sys.motion);
         if (const LeesEdwards* le = lees_edwards(sys)) {
             ImageContacts<PairLaw> images{images_, le->body};
             rep.solve = nlgs(motion, settings_.nlgs, pairs_, walls_, images);
-        } else if (settings_.threads > 1) {
-            if (!team_) team_ = std::make_shared<ThreadTeam>(settings_.threads);
-            double reach = 0.0;
-            for (double b : bound_) reach = std::max(reach, b);
-            const StripSchedule sched = strip_schedule(settings_.threads, std::span<const Pose>(predicted_),
-                                                       std::span<const BodyMotion>(sys.motion), sys.box,
-                                                       2.0 * reach + settings_.alert, pairs_, walls_);
-            rep.solve = sched.usable ? parallel_nlgs(*team_, sched, motion, settings_.nlgs, pairs_, walls_)
-                                     : nlgs(motion, settings_.nlgs, pairs_, walls_);
-        } else {
-            rep.solve = nlgs(motion, settings_.nlgs, pairs_, walls_);
+            return;
         }
+        double reach = 0.0;
+        for (double b : bound_) reach = std::max(reach, b);
+        const int strips = settings_.strips ? strip_count(sys.box.width, 2.0 * reach + settings_.alert) : 0;
+        const StripSchedule sched = strip_schedule(strips, std::span<const Pose>(predicted_),
+                                                   std::span<const BodyMotion>(sys.motion), sys.box, pairs_, walls_);
+        rep.solve = sched.usable() ? strip_nlgs(sched, settings_.threads, motion, settings_.nlgs, pairs_, walls_)
+                                   : nlgs(motion, settings_.nlgs, pairs_, walls_);
     }
 
     // Stage 6: the natural-map error of the solution; then the image contacts
@@ -407,7 +406,6 @@ private:
     PairLaw pair_law_;
     WallLaw wall_law_;
     StepSettings settings_;
-    std::shared_ptr<ThreadTeam> team_;  // the NLGS threads, made at the first step that needs them
     CellGrid grid_;
     std::vector<BodyMotion> old_;
     std::vector<Pose> predicted_;
