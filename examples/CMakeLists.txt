@@ -4,6 +4,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(cairo REQUIRED IMPORTED_TARGET cairo)
 
 add_executable(gouge-shear gouge_shear.cpp)
+target_include_directories(gouge-shear PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # shear/
 target_link_libraries(gouge-shear PRIVATE gouge::gouge gouge_project_options nlohmann_json::nlohmann_json PkgConfig::cairo)
 install(TARGETS gouge-shear RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

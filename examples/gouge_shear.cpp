@@ -21,105 +21,17 @@
 #include "gouge/io/command_line.hpp"
 #include "gouge/io/fc2d_problem.hpp"
 #include "gouge/solver/fc2d_assembly.hpp"
-#include "gouge/io/png_network.hpp"
+#include "shear/options.hpp"
+#include "shear/results.hpp"
+#include "shear/run_state.hpp"
+#include "shear/time_series.hpp"
 
 namespace {
 
+using namespace gouge_shear;
+
 std::atomic<bool> stop_requested{false};
 extern "C" void on_signal(int) { stop_requested = true; }
-
-struct Options {
-    gouge::ShearCellSettings cell;
-    double mu_s = 0.4, mu_r = 0.0;
-    int threads = 1;
-    std::string shape = "disk";
-    std::string cell_kind = "walls";
-    bool restore_penetration = false;  // --restore-penetration: overlap correction 1
-    int sides = 6;
-    long vtk_every = 0;
-    std::vector<long> fc2d_at;  // shear steps whose pair problem is written in Siconos's fc2d format
-    long checkpoint_every = 2000;
-    long stop_after_steps = 0;
-    bool resume = false;
-    gouge::GuardSettings guard;
-    gouge::ForcePdfFitSettings pdf;
-    double bulk_margin = 3.0;  // d: the bulk window leaves out this much along each wall
-    int profile_classes = 0;   // height classes of profiles.csv; 0: about one per d
-    std::string out = "gouge-shear-out";
-    bool quiet = false;
-};
-
-std::string duration(double s) {
-    if (s < 120) return fmt::format("{:.0f}s", s);
-    const long whole = std::lround(s);  // rounded once: never "3m60s"
-    return fmt::format("{}m{:02d}s", whole / 60, static_cast<int>(whole % 60));
-}
-
-template <class S>
-std::string shape_name() {
-    if constexpr (std::is_same_v<S, gouge::Disk>)
-        return "disks";
-    else
-        return fmt::format("{}-gons", S::sides);
-}
-
-/// Everything a run accumulates besides the cell: written into checkpoints so
-/// that a resumed run ends with the same summary and time series.
-struct RunState {
-    long step = 0;
-    int compaction_steps = 0;
-    double step_seconds = 0.0, sum_iter = 0.0, sum_contacts = 0.0, max_overlap = 0.0, next_report = 0.0;
-    double wall_seconds = 0.0;  // of earlier sessions of a resumed run
-    std::array<double, gouge::StageSeconds::names.size()> stage{};  // per stage, in StageSeconds' order
-    std::uint64_t updates = 0, converged = 0, side_side = 0;
-    std::map<std::string, std::vector<double>> series;  // sampled quantities of the summary
-    std::vector<float> pdf, bulk_pdf;
-    std::vector<double> vtk_times, profiles;
-    std::string csv;
-
-    template <class A>
-    void save(A& a) const {
-        a.put(step), a.put(compaction_steps), a.put(step_seconds), a.put(sum_iter), a.put(sum_contacts);
-        a.put(max_overlap), a.put(next_report), a.put(wall_seconds), a.put(stage), a.put(updates), a.put(converged);
-        a.put(side_side);
-        a.put(static_cast<std::uint64_t>(series.size()));
-        for (const auto& [k, v] : series) a.put(k), a.put(v);
-        a.put(pdf), a.put(bulk_pdf), a.put(vtk_times), a.put(profiles), a.put(csv);
-    }
-    template <class A>
-    void load(A& a) {
-        a.get(step), a.get(compaction_steps), a.get(step_seconds), a.get(sum_iter), a.get(sum_contacts);
-        a.get(max_overlap), a.get(next_report), a.get(wall_seconds), a.get(stage), a.get(updates), a.get(converged);
-        a.get(side_side);
-        std::uint64_t n = 0;
-        a.get(n);
-        series.clear();
-        for (std::uint64_t k = 0; k < n; ++k) {
-            std::string key;
-            std::vector<double> v;
-            a.get(key), a.get(v);
-            series[key] = std::move(v);
-        }
-        a.get(pdf), a.get(bulk_pdf), a.get(vtk_times), a.get(profiles), a.get(csv);
-    }
-};
-
-constexpr std::uint64_t checkpoint_magic = 0x31544b4345484347ull;  // "GCHECKT1"
-constexpr std::uint32_t checkpoint_version = 3;  // 3: eight stage times
-
-/// The options that decide the trajectory and its sampling: a resumed run must
-/// be given the same (not --threads: any count gives the same trajectory).
-nlohmann::json trajectory_settings(const Options& o) {
-    const auto& c = o.cell;
-    return {{"particles", c.particles}, {"dmin", c.d_min}, {"dmax", c.d_max}, {"width", c.width},
-            {"pressure", c.pressure}, {"inertial-number", c.inertial_number}, {"strain", c.strain},
-            {"strain-per-step", c.strain_per_step}, {"dt", c.dt}, {"theta", c.theta},
-            {"restore-penetration", o.restore_penetration}, {"overlap-correction", c.overlap_correction}, {"alert", c.alert}, {"tol", c.tolerance},
-            {"max-iter", c.max_iterations}, {"wall-mass", c.wall_mass}, {"seed", c.seed}, {"mu-s", o.mu_s},
-            {"mu-r", o.mu_r}, {"shape", o.shape}, {"sides", o.sides}, {"vtk-every", o.vtk_every},
-            {"bulk-margin", o.bulk_margin}, {"cell", o.cell_kind},
-            {"profile-classes", o.profile_classes}, {"version", gouge::version_string}};
-}
 
 template <class S, class Law>
 int run(const Options& o, Law law) {
@@ -162,7 +74,7 @@ int run(const Options& o, Law law) {
                 if (!then.contains(key) || then[key] != value)
                     throw gouge::UsageError(fmt::format("--resume: the checkpoint was written with --{} {}, not {}", key,
                                                         then.contains(key) ? then[key].dump() : "(unset)", value.dump()));
-            cell.load(a);
+            gouge::load_checkpoint(a, cell);
             st.load(a);
             a.finish();
         } catch (const std::exception& e) {  // options differ, or the file is broken
@@ -189,20 +101,7 @@ int run(const Options& o, Law law) {
     const double dt = cell.dt();
     const long total_steps = static_cast<long>(std::ceil(s.strain / (cell.shear_rate() * dt)));
     const long sample_every = std::max(1L, total_steps / 4000);
-    gouge::CsvWriter csv(dir / "timeseries.csv",
-                         {"step", "strain", "time", "q_over_p", "p", "q", "solid_fraction", "sigma_xx", "sigma_xy",
-                          "sigma_yx", "sigma_yy", "principal_angle", "asymmetry", "wall_sigma_yy", "wall_sigma_xy",
-                          "thickness", "coordination", "coordination_backbone", "floating_fraction", "iterations",
-                          "converged", "quad", "maxm", "natural_map_error", "natural_map_error_walls", "contacts", "active_contacts",
-                          "max_overlap", "inertial_number", "a_c", "a_n", "a_t", "theta_c", "theta_n",
-                          "theta_t", "harmonic_q_over_p", "a_c_fit", "a_n_fit", "a_t_fit", "mean_normal_force",
-                          "kinetic_energy", "a_c_exact", "a_n_exact", "a_t_exact", "harmonic_q_over_p_exact",
-                          "bulk_q_over_p", "bulk_p", "bulk_q", "bulk_solid_fraction", "bulk_sigma_xx",
-                          "bulk_sigma_xy", "bulk_sigma_yx", "bulk_sigma_yy", "bulk_principal_angle",
-                          "bulk_coordination", "bulk_coordination_backbone", "bulk_floating_fraction", "bulk_a_c",
-                          "bulk_a_n", "bulk_a_t", "bulk_theta_c", "bulk_harmonic_q_over_p", "bulk_a_c_exact",
-                          "bulk_a_n_exact", "bulk_a_t_exact", "bulk_harmonic_q_over_p_exact", "bulk_particles",
-                          "bulk_contacts"});
+    gouge::CsvWriter csv(dir / "timeseries.csv", time_series_columns());
     gouge::ForcePdf pdf, bulk_pdf;
     const int profile_classes =
         o.profile_classes > 0 ? o.profile_classes : std::max(8, static_cast<int>(std::lround(cell.thickness())));
@@ -216,7 +115,6 @@ int run(const Options& o, Law law) {
         profiles.restore(st.profiles);
         if (vtk) vtk->restore(st.vtk_times);
     }
-    auto& series = st.series;
     std::string status = "completed", message;
     const auto t_shear = clock::now();
     const long step_at_start = st.step;
@@ -230,7 +128,7 @@ int run(const Options& o, Law law) {
         st.wall_seconds += std::chrono::duration<double>(clock::now() - t_start).count();
         gouge::ArchiveWriter a;
         a.put(fingerprint.dump());
-        cell.save(a);
+        gouge::save_checkpoint(a, cell);
         st.save(a);
         a.save(checkpoint, checkpoint_magic, checkpoint_version);
         st.wall_seconds = before;
@@ -250,87 +148,8 @@ int run(const Options& o, Law law) {
         st.side_side += r.side_side_pairs;
         st.max_overlap = std::max(st.max_overlap, r.max_overlap);
     };
-    auto time_series = [&](const gouge::CellSample& c, const auto& sc) {
-        if (st.step % sample_every != 0) return;
-        const auto& r = c.report;
-        // kinetic energy of the particles, ½ Σ (m v² + I ω²), per unit cell area, in σ_n units
-        const auto& sys = sc.system();
-        double kinetic = 0.0;
-        for (std::size_t i = 0; i < sys.particle_count(); ++i) {
-            const auto& m = sys.motion[i];
-            kinetic += 0.5 * sys.mass[i] * (m.vx * m.vx + m.vy * m.vy + sys.shape[i].inertia_per_mass() * m.w * m.w);
-        }
-        kinetic /= c.thickness * cell.width() * s.pressure;
-        series["ke"].push_back(kinetic);
-        series["strain"].push_back(c.strain);
-        series["qp"].push_back(c.inv.q_over_p);
-        series["nu"].push_back(c.solid_fraction);
-        series["z"].push_back(c.z.z);
-        series["zb"].push_back(c.z.z_backbone);
-        series["fl"].push_back(c.z.floating_fraction);
-        series["sxx"].push_back(c.stress.xx);
-        series["syy"].push_back(c.stress.yy);
-        series["sxy"].push_back(c.stress.xy);
-        series["syx"].push_back(c.stress.yx);
-        series["wsyy"].push_back(c.wall_syy);
-        series["wsxy"].push_back(c.wall_sxy);
-        series["asym"].push_back(c.inv.asymmetry);
-        series["angle"].push_back(c.inv.angle);
-        series["inum"].push_back(c.inertial_number);
-        series["err"].push_back(r.natural_map_error);
-        // microstructure: anisotropies both ways, and the forces of the PDF over the last half
-        const auto forces = gouge::pair_forces(cell.stepper().pair_contacts(), dt);
-        const auto a = gouge::anisotropy_from_tensors(forces);
-        const auto af = gouge::anisotropy_from_histograms(forces);
-        series["ac"].push_back(a.a_c), series["an"].push_back(a.a_n), series["at"].push_back(a.a_t), series["thc"].push_back(a.theta_c);
-        series["harm"].push_back(a.harmonic_q_over_p());
-        series["ac_fit"].push_back(af.a_c), series["an_fit"].push_back(af.a_n), series["at_fit"].push_back(af.a_t);
-        // the fits estimate the model's coefficients: their prediction is the model's own
-        series["harm_fit"].push_back(gouge::FourierAnisotropy{af.a_c, af.a_n, af.a_t}.harmonic_q_over_p());
-        series["dxy"].push_back(c.stress.xy - c.stress.yx);
-        series["ac_x"].push_back(a.exact.a_c), series["an_x"].push_back(a.exact.a_n);
-        series["at_x"].push_back(a.exact.a_t), series["harm_x"].push_back(a.exact.harmonic_q_over_p());
-        // the bulk: the band away from the walls
-        // (Lees–Edwards: the whole cell, periodic in y)
-        const double y0 = cell.bottom(), y1 = y0 + cell.thickness();
-        const gouge::BulkWindow window = cell.lees_edwards()
-                                             ? gouge::BulkWindow{0.0, y1, y1}
-                                             : gouge::BulkWindow{y0 + o.bulk_margin, y1 - o.bulk_margin};
-        const auto b = gouge::measure_bulk(sys, sc.stepper().pair_contacts(), sc.stepper().wall_contacts(), forces,
-                                           dt, window, cell.width());
-        const auto& ba = b.anisotropy;
-        const double empty = b.particles == 0 ? NAN : 0.0;  // a momentarily empty band enters no mean
-        for (const auto& [key, v] : std::initializer_list<std::pair<const char*, double>>{
-                 {"b_qp", b.inv.q_over_p + empty}, {"b_nu", b.solid_fraction}, {"b_z", b.z.z + empty},
-                 {"b_zb", b.z.z_backbone + empty}, {"b_fl", b.z.floating_fraction + empty},
-                 {"b_dxy", b.stress.xy - b.stress.yx}, {"b_sxx", b.stress.xx}, {"b_sxy", b.stress.xy},
-                 {"b_syx", b.stress.yx}, {"b_syy", b.stress.yy}, {"b_angle", b.inv.angle}, {"b_asym", b.inv.asymmetry},
-                 {"b_ac", ba.a_c}, {"b_an", ba.a_n}, {"b_at", ba.a_t}, {"b_thc", ba.theta_c},
-                 {"b_harm", ba.harmonic_q_over_p()}, {"b_ac_x", ba.exact.a_c}, {"b_an_x", ba.exact.a_n},
-                 {"b_at_x", ba.exact.a_t}, {"b_harm_x", ba.exact.harmonic_q_over_p()}, {"b_ac_fit", b.fitted.a_c},
-                 {"b_an_fit", b.fitted.a_n}, {"b_at_fit", b.fitted.a_t},
-                 {"b_harm_fit", gouge::FourierAnisotropy{b.fitted.a_c, b.fitted.a_n, b.fitted.a_t}.harmonic_q_over_p()},
-                 {"b_n", double(b.particles)}})
-            series[key].push_back(v);
-        if (c.strain >= 0.5 * s.strain) {
-            pdf.add(forces);
-            bulk_pdf.add(b.forces);
-            const double V = cell.top_velocity();  // the velocity across the cell, and its mean shear rate V/H
-            profiles.add(sys, y0, y1 - y0, cell.width(), V, V / (y1 - y0), cell.lees_edwards());
-        }
-        csv.row({double(st.step), c.strain, c.time, c.inv.q_over_p, c.inv.p, c.inv.q, c.solid_fraction, c.stress.xx,
-                 c.stress.xy, c.stress.yx, c.stress.yy, c.inv.angle, c.inv.asymmetry, c.wall_syy, c.wall_sxy,
-                 c.thickness, c.z.z, c.z.z_backbone, c.z.floating_fraction, double(r.solve.iterations),
-                 double(r.solve.converged), r.solve.quad, r.solve.maxm, r.natural_map_error,
-                 r.natural_map_error_walls, double(r.pair_contacts + r.wall_contacts), double(r.active_contacts),
-                 r.max_overlap, c.inertial_number, a.a_c, a.a_n, a.a_t, a.theta_c, a.theta_n, a.theta_t,
-                 a.harmonic_q_over_p(), af.a_c, af.a_n, af.a_t, a.mean_fn, kinetic, a.exact.a_c, a.exact.a_n,
-                 a.exact.a_t, a.exact.harmonic_q_over_p(), b.inv.q_over_p, b.inv.p, b.inv.q, b.solid_fraction,
-                 b.stress.xx, b.stress.xy, b.stress.yx, b.stress.yy, b.inv.angle, b.z.z, b.z.z_backbone,
-                 b.z.floating_fraction, ba.a_c, ba.a_n, ba.a_t, ba.theta_c, ba.harmonic_q_over_p(), ba.exact.a_c,
-                 ba.exact.a_n, ba.exact.a_t, ba.exact.harmonic_q_over_p(), double(b.particles),
-                 double(b.forces.size())});
-    };
+    TimeSeriesRecorder recorder(sample_every, o.bulk_margin, st.series, csv, pdf, bulk_pdf, profiles);
+    auto time_series = [&](const gouge::CellSample& c, const auto& sc) { recorder(st.step, c, sc); };
     auto snapshots = [&](const gouge::CellSample& c, const auto& sc) {
         if (vtk && st.step % o.vtk_every == 0)
             vtk->write(c.time, sc.system(), sc.stepper().pair_contacts(), sc.stepper().wall_contacts(), dt);
@@ -340,12 +159,13 @@ int run(const Options& o, Law law) {
         st.next_report += s.strain / 50.0;
         if (o.quiet) return;
         const auto& r = c.report;
+        const gouge::CellMeasures m = gouge::measure(cell);
         const double el = std::chrono::duration<double>(clock::now() - t_shear).count();
         const double rate = (st.step - step_at_start) / std::max(el, 1e-9);
         const double eta = rate > 0 ? (total_steps - st.step) / rate : 0.0;
         fmt::print("  strain {:5.3f}  q/p {:6.3f}  nu {:.4f}  z {:.2f}  iter {:4d}  err {:.1e}  contacts {:5d}"
                    "  {:5.0f} steps/s  ETA {}\n",
-                   c.strain, c.inv.q_over_p, c.solid_fraction, c.z.z, r.solve.iterations, r.natural_map_error,
+                   c.strain, m.inv.q_over_p, m.solid_fraction, m.z.z, r.solve.iterations, r.natural_map_error,
                    r.pair_contacts + r.wall_contacts, rate, duration(std::max(0.0, eta)));
         std::fflush(stdout);
     };
@@ -376,223 +196,13 @@ int run(const Options& o, Law law) {
         message = e.what();
     }
     csv.flush();
-    const double wall_seconds = st.wall_seconds + std::chrono::duration<double>(clock::now() - t_start).count();
-    const double from = 0.5 * s.strain;
-    // mean, standard deviation and standard error (block averaging) over the last half;
-    // correlation_strain: the strain between effectively independent samples
-    const auto& sampled = series["strain"];  // the strain between samples, as sheared
-    const double sample_strain = sampled.size() >= 2 ? (sampled.back() - sampled.front()) / double(sampled.size() - 1)
-                                                     : cell.shear_rate() * dt * static_cast<double>(sample_every);
-    auto finite_or_null = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
-    auto stat = [&](const char* key) {
-        const auto m = gouge::statistics_from(series["strain"], series[key], from);
-        return nlohmann::json{{"mean", finite_or_null(m.mean)}, {"std", finite_or_null(m.std)},
-                              {"sem", finite_or_null(m.sem)}, {"sem_error", finite_or_null(m.sem_error)},
-                              {"correlation_strain", finite_or_null(m.inefficiency * sample_strain)},
-                              {"sem_converged", m.plateau}, {"samples", m.samples}};
-    };
-    // |<s_xy> - <s_yx>| / |<s_xy> + <s_yx>| of the time-averaged components, with its standard error
-    // from the block-averaged difference s_xy - s_yx
-    auto asymmetry_of_means = [&](const char* xy, const char* yx, const char* difference) {
-        const double a = gouge::statistics_from(series["strain"], series[xy], from).mean;
-        const double b = gouge::statistics_from(series["strain"], series[yx], from).mean;
-        const auto d = gouge::statistics_from(series["strain"], series[difference], from);
-        return nlohmann::json{{"mean", finite_or_null(std::abs(a - b) / std::abs(a + b))},
-                              {"sem", finite_or_null(d.sem / std::abs(a + b))},
-                              {"correlation_strain", finite_or_null(d.inefficiency * sample_strain)},
-                              {"sem_converged", d.plateau}};
-    };
-    const long step = st.step;
-    const double steps_d = std::max(1.0, double(step));
-    const double step_seconds = st.step_seconds, sum_iter = st.sum_iter;
-    nlohmann::json j;
-    j["status"] = status;
-    if (!message.empty()) j["message"] = message;
-    // the summary's key of each recorded series
-    for (const auto& [key, recorded] : std::initializer_list<std::pair<const char*, const char*>>{
-             {"q_over_p", "qp"}, {"solid_fraction", "nu"}, {"coordination", "z"}, {"coordination_backbone", "zb"},
-             {"floating_fraction", "fl"}, {"inertial_number", "inum"}, {"kinetic_energy", "ke"},
-             {"sigma_yy", "syy"}, {"sigma_xy", "sxy"}, {"wall_sigma_yy", "wsyy"}, {"wall_sigma_xy", "wsxy"},
-             {"asymmetry", "asym"}, {"sigma_xx", "sxx"}, {"sigma_yx", "syx"}, {"principal_angle", "angle"},
-             {"natural_map_error", "err"}})
-        j[key] = stat(recorded);
-    {  // growth of the kinetic energy: mean over the last quarter of the strain / mean over the middle half
-        const double late = gouge::statistics_from(series["strain"], series["ke"], 0.75 * s.strain).mean;
-        const double middle = gouge::statistics_from(series["strain"], series["ke"], 0.25 * s.strain, 0.75 * s.strain).mean;
-        j["kinetic_energy_growth"] = middle > 0.0 ? late / middle : NAN;
-    }
-    j["asymmetry_of_mean_stress"] = asymmetry_of_means("sxy", "syx", "dxy");
-    // the anisotropies of the series whose keys start with `p` ("": the whole cell, "b_": the bulk)
-    auto anisotropy_json = [&](const std::string& p) {
-        auto s3 = [&](const char* tail) { return stat((p + tail).c_str()); };
-        return nlohmann::json{{"a_c", s3("ac")}, {"a_n", s3("an")}, {"a_t", s3("at")}, {"theta_c", s3("thc")},
-                              {"harmonic_q_over_p", s3("harm")},
-                              {"exact",
-                               {{"a_c", s3("ac_x")}, {"a_n", s3("an_x")}, {"a_t", s3("at_x")},
-                                {"harmonic_q_over_p", s3("harm_x")}}},
-                              {"from_histograms",
-                               {{"a_c", s3("ac_fit")}, {"a_n", s3("an_fit")}, {"a_t", s3("at_fit")},
-                                {"harmonic_q_over_p", s3("harm_fit")}}}};
-    };
-    j["anisotropy"] = anisotropy_json("");
-    j["anisotropy"]["method"] = "tensors (fabric and force tensors, docs/method.md, What is measured)";
-    auto pdf_json = [&](const gouge::ForcePdf& fp) {
-        const auto fit = fp.fit(o.pdf);
-        return nlohmann::json{{"alpha", finite_or_null(fit.alpha)},
-                              {"beta", finite_or_null(fit.beta)},
-                              {"alpha_range", {o.pdf.alpha_from, o.pdf.alpha_to}},
-                              {"beta_range", {o.pdf.beta_from, o.pdf.beta_to}},
-                              {"alpha_classes_used", fit.alpha_points},
-                              {"beta_classes_used", fit.beta_points},
-                              {"forces", fp.size()}};
-    };
-    const auto pdf_fit = pdf.fit(o.pdf);
-    j["pdf"] = pdf_json(pdf);
-    j["cell"] = cell.lees_edwards() ? "lees-edwards" : "walls";
-    j["bulk"] = {{"margin", cell.lees_edwards() ? 0.0 : o.bulk_margin},
-                 {"window", cell.lees_edwards()
-                                ? "the whole Lees-Edwards cell (no walls)"
-                                : "particles whose centre is more than the margin from both walls (stress: Love's sum "
-                                  "over them; solid fraction: the particles' area inside the window; anisotropies and "
-                                  "PDF: the pairs whose branch midpoint is inside); docs/method.md"},
-                 {"particles", stat("b_n")},
-                 {"q_over_p", stat("b_qp")},
-                 {"solid_fraction", stat("b_nu")},
-                 {"coordination", stat("b_z")},
-                 {"coordination_backbone", stat("b_zb")},
-                 {"floating_fraction", stat("b_fl")},
-                 {"sigma_xx", stat("b_sxx")},
-                 {"sigma_xy", stat("b_sxy")},
-                 {"sigma_yx", stat("b_syx")},
-                 {"sigma_yy", stat("b_syy")},
-                 {"principal_angle", stat("b_angle")},
-                 {"asymmetry", asymmetry_of_means("b_sxy", "b_syx", "b_dxy")},
-                 {"asymmetry_per_step", stat("b_asym")},
-                 {"anisotropy", anisotropy_json("b_")},
-                 {"pdf", pdf_json(bulk_pdf)}};
-    {  // the shear rate inside the window, from the velocity profile: its slope over the window's classes
-        const auto rows = profiles.rows();
-        const double H = profiles.mean_height(), m = cell.lees_edwards() ? 0.0 : o.bulk_margin;
-        double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
-        for (const auto& r : rows)
-            if (std::isfinite(r.vx_over_v) && r.xi * H >= m && r.xi * H <= H - m)
-                n += 1, sx += r.xi, sy += r.vx_over_v, sxx += r.xi * r.xi, sxy += r.xi * r.vx_over_v;
-        const double slope = n >= 2 ? (sxy - sx * sy / n) / (sxx - sx * sx / n) : NAN;
-        j["bulk"]["shear_rate_over_mean"] = finite_or_null(slope);
-        const double p_bulk = 0.5 * (gouge::statistics_from(series["strain"], series["b_sxx"], from).mean +
-                                     gouge::statistics_from(series["strain"], series["b_syy"], from).mean);
-        j["bulk"]["inertial_number"] = finite_or_null(slope * cell.top_velocity() / H * cell.mean_diameter() *
-                                                      std::sqrt(s.density / p_bulk));
-    }
-    if (vtk) j["vtk_snapshots"] = vtk->frames();
-    j["pressure"] = s.pressure;
-    j["strain"] = cell.strain();
-    j["target_strain"] = s.strain;
-    j["averaged_from_strain"] = from;
-    j["steps"] = step;
-    j["compaction_steps"] = st.compaction_steps;
-    j["compacted"] = cell.compacted();
-    j["initial_max_overlap"] = cell.initial_overlap();
-    j["particles"] = s.particles;
-    j["shape"] = o.shape;
-    if (o.shape == "polygon") j["sides"] = o.sides;
-    j["side_side_pairs_per_step"] = double(st.side_side) / steps_d;
-    j["mu_s"] = o.mu_s;
-    j["mu_r"] = o.mu_r;
-    j["d_min"] = s.d_min;
-    j["d_max"] = s.d_max;
-    j["mean_diameter"] = cell.mean_diameter();
-    j["width"] = cell.width();
-    j["thickness"] = cell.thickness();
-    j["dt"] = dt;
-    j["theta"] = s.theta;
-    j["restore_penetration"] = s.overlap_correction == 1.0;
-    j["overlap_correction"] = s.overlap_correction;
-    j["shear_rate"] = cell.shear_rate();
-    j["target_inertial_number"] = s.inertial_number;
-    j["tolerance"] = s.tolerance;
-    j["max_iterations"] = s.max_iterations;
-    j["wall_mass"] = cell.wall_mass();
-    j["seed"] = s.seed;
-    j["threads"] = o.threads;
-    j["state_hash"] = fmt::format("{:016x}", cell.state_hash());
-    j["resumed"] = o.resume;
-    j["wall_seconds"] = wall_seconds;
-    j["step_seconds"] = step_seconds;
-    for (std::size_t k = 0; k < st.stage.size(); ++k)
-        j["stage_seconds"][std::string(gouge::StageSeconds::names[k])] = st.stage[k];
-    j["iterations_per_step"] = sum_iter / steps_d;
-    j["contacts_per_step"] = st.sum_contacts / steps_d;
-    j["contact_updates_per_second"] = step_seconds > 0 ? double(st.updates) / step_seconds : 0.0;
-    j["converged_fraction"] = double(st.converged) / steps_d;
-    j["max_overlap"] = st.max_overlap;
+    RunRecord record{o, st, pdf, bulk_pdf, profiles, vtk, status, message,
+                     st.wall_seconds + std::chrono::duration<double>(clock::now() - t_start).count(), sample_every};
+    const nlohmann::json j = summary_json(record, cell);
     gouge::write_file_atomically(dir / "summary.json", j.dump(2) + "\n");
-    const double max_overlap = st.max_overlap;
-    const double converged = double(st.converged);
-
-    // the force PDF (classes of width 0.1 up to 10 mean forces) and the network of the last state
-    {
-        std::vector<double> edges;
-        for (int k = 0; k <= 100; ++k) edges.push_back(0.1 * k);
-        gouge::CsvWriter pcsv(dir / "pdf.csv", {"from", "to", "density", "count"});
-        for (const auto& d : pdf.density(edges)) pcsv.row({d.from, d.to, d.density, double(d.count)});
-        pcsv.flush();
-    }
-    {  // profiles across the height over the last half
-        gouge::CsvWriter prof(dir / "profiles.csv", {"xi", "y", "solid_fraction", "vx_over_V", "omega_over_shear_rate",
-                                                     "local_shear_rate_over_imposed", "samples"});
-        const double H = profiles.mean_height();
-        for (const auto& r : profiles.rows())
-            prof.row({r.xi, r.xi * H, r.solid_fraction, r.vx_over_v, r.omega_over_rate, r.shear_rate,
-                      double(profiles.samples())});
-        prof.flush();
-    }
-    if (step > step_at_start) {  // the last step's contacts are there
-        const auto picture = gouge::network_picture(cell.system(), cell.stepper().pair_contacts(),
-                                                    cell.stepper().wall_contacts(), dt);
-        gouge::write_file_atomically(dir / "network.svg", gouge::network_svg(picture));
-        gouge::write_network_png(picture, dir / "network.png", std::clamp(1600.0 / cell.width(), 4.0, 40.0));
-    }
-
-    auto number = [](const nlohmann::json& v) { return v.is_number() ? v.get<double>() : NAN; };
-    auto row = [&](const char* name, const nlohmann::json& v, const nlohmann::json& b = {}) {
-        fmt::print("  {:<26} {:>9.4f} ± {:.4f} (sd {:.4f})", name, number(v["mean"]), number(v["sem"]), number(v["std"]));
-        if (b.is_object()) fmt::print("   bulk {:>8.4f} ± {:.4f}", number(b["mean"]), number(b["sem"]));
-        fmt::print("\n");
-    };
-    const auto& bulk = j["bulk"];
-    fmt::print("\nsteady state over strain [{:.2f}, {:.2f}] ({} samples; mean ± standard error; bulk: {}):\n", from,
-               cell.strain(), j["q_over_p"]["samples"].get<std::size_t>(),
-               cell.lees_edwards() ? std::string("the whole Lees-Edwards cell")
-                                   : fmt::format("more than {} d from the walls", o.bulk_margin));
-    row("q/p", j["q_over_p"], bulk["q_over_p"]);
-    row("solid fraction", j["solid_fraction"], bulk["solid_fraction"]);
-    row("coordination z", j["coordination"], bulk["coordination"]);
-    row("z without floating", j["coordination_backbone"], bulk["coordination_backbone"]);
-    row("sigma_yy / sigma_n", nlohmann::json{{"mean", number(j["sigma_yy"]["mean"]) / s.pressure},
-                                             {"sem", number(j["sigma_yy"]["sem"]) / s.pressure},
-                                             {"std", number(j["sigma_yy"]["std"]) / s.pressure}},
-        nlohmann::json{{"mean", number(bulk["sigma_yy"]["mean"]) / s.pressure},
-                       {"sem", number(bulk["sigma_yy"]["sem"]) / s.pressure}});
-    row("sigma_xy (f_x l_y)", j["sigma_xy"], bulk["sigma_xy"]);
-    row("wall shear traction", j["wall_sigma_xy"]);
-    row("inertial number", j["inertial_number"]);
-    row("a_c", j["anisotropy"]["a_c"], bulk["anisotropy"]["a_c"]);
-    row("a_n", j["anisotropy"]["a_n"], bulk["anisotropy"]["a_n"]);
-    row("a_t", j["anisotropy"]["a_t"], bulk["anisotropy"]["a_t"]);
-    row("(a_c + a_n + a_t)/2", j["anisotropy"]["harmonic_q_over_p"], bulk["anisotropy"]["harmonic_q_over_p"]);
-    fmt::print("  {:<26} {:>9.2g} ± {:.2g}   bulk {:.2g} ± {:.2g}\n", "stress asymmetry (means)",
-               number(j["asymmetry_of_mean_stress"]["mean"]), number(j["asymmetry_of_mean_stress"]["sem"]),
-               number(bulk["asymmetry"]["mean"]), number(bulk["asymmetry"]["sem"]));
-    fmt::print("  {:<26} {:>10.3f}   (f/<f> in [{}, {}])\n  {:<26} {:>10.3f}   (f/<f> in [{}, {}])\n", "PDF alpha",
-               pdf_fit.alpha, o.pdf.alpha_from, o.pdf.alpha_to, "PDF beta", pdf_fit.beta, o.pdf.beta_from,
-               o.pdf.beta_to);
-    fmt::print("  {:<26} {:>10.1f}\n  {:<26} {:>10.3f}\n  {:<26} {:>10.3g}\n  {:<26} {:>10.3g}\n  {:<26} {:>10}\n",
-               "iterations per step", sum_iter / steps_d, "converged fraction", converged / steps_d,
-               "contact updates / s", j["contact_updates_per_second"].get<double>(), "max overlap / d", max_overlap,
-               "wall time", duration(wall_seconds));
-    fmt::print("wrote {}/summary.json, timeseries.csv, pdf.csv, profiles.csv, network.svg, network.png{}\n", dir.string(),
-               vtk ? fmt::format(", vtk/ ({} snapshots)", vtk->frames()) : std::string());
+    write_tables(dir, record, cell, st.step > step_at_start);
+    print_summary(j, dir, record, cell);
+    const long step = st.step;
     if (status == "failed") {
         fmt::print(stderr, "gouge-shear: error: {} (results up to step {} are in {})\n", message, step, dir.string());
         return 3;

@@ -9,6 +9,7 @@
 #include "gouge/analysis/height_profiles.hpp"
 #include "gouge/analysis/steady_state.hpp"
 #include "gouge/scene/packing.hpp"
+#include "gouge/scene/cell_measures.hpp"
 #include "gouge/scene/shear_cell.hpp"
 
 using namespace gouge;
@@ -161,10 +162,11 @@ TEST_CASE("Lees-Edwards cell: sigma_yy held at sigma_n, sigma_xy = the traction 
     while (cell.strain() < s.strain) {
         const auto c = cell.step();
         if (c.strain < 0.2) continue;
+        const auto m = measure(cell);
         g.push_back(c.strain);
-        syy.push_back(c.stress.yy);
-        sxy.push_back(c.stress.xy);
-        traction.push_back(c.wall_sxy);
+        syy.push_back(m.stress.yy);
+        sxy.push_back(m.stress.xy);
+        traction.push_back(m.wall_sxy);
         profiles.add(cell.system(), 0.0, cell.thickness(), cell.width(), cell.shear_rate() * cell.thickness(),
                      cell.shear_rate(), true);
     }

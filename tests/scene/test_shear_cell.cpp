@@ -4,6 +4,7 @@
 
 #include "gouge/analysis/bulk_window.hpp"
 #include "gouge/analysis/steady_state.hpp"
+#include "gouge/scene/cell_measures.hpp"
 #include "gouge/scene/shear_cell.hpp"
 
 using namespace gouge;
@@ -27,6 +28,7 @@ void check_cell(Law law, std::size_t n, double strain, bool restore, double over
     std::vector<double> g, syy, sxy, wsxy, qp, conv, inum, overlap, bsyy, bsxy, bsyx;
     while (cell.strain() < strain) {
         const auto c = cell.step();
+        const auto m = measure(cell);
         const auto& sys = cell.system();
         const auto b = measure_bulk(sys, cell.stepper().pair_contacts(), cell.stepper().wall_contacts(), cell.dt(),
                                     BulkWindow{sys.wall[0].y + 3.0, sys.wall[1].y - 3.0}, cell.width());
@@ -34,12 +36,12 @@ void check_cell(Law law, std::size_t n, double strain, bool restore, double over
         bsxy.push_back(b.stress.xy);
         bsyx.push_back(b.stress.yx);
         g.push_back(c.strain);
-        syy.push_back(c.stress.yy);
-        sxy.push_back(c.stress.xy);
-        wsxy.push_back(c.wall_sxy);
-        qp.push_back(c.inv.q_over_p);
+        syy.push_back(m.stress.yy);
+        sxy.push_back(m.stress.xy);
+        wsxy.push_back(m.wall_sxy);
+        qp.push_back(m.inv.q_over_p);
         conv.push_back(c.report.solve.converged);
-        inum.push_back(c.inertial_number);
+        inum.push_back(m.inertial_number);
         overlap.push_back(c.report.max_overlap);
     }
     const double from = 0.5 * strain;

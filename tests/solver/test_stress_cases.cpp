@@ -12,6 +12,7 @@
 #include "gouge/law/rough_wall.hpp"
 #include "gouge/scene/run_guard.hpp"
 #include "gouge/scene/shear_cell.hpp"
+#include "gouge/scene/state_hash.hpp"
 #include "gouge/solver/moreau_jean.hpp"
 #include "gouge/solver/parallel_nlgs.hpp"
 
@@ -267,7 +268,7 @@ TEST_CASE("Strip NLGS: the blocks partition the contacts; 1 and 2 threads give t
             error = std::max(error, x.report.natural_map_error);
             ++steps;
         });
-        return std::make_tuple(iterations / steps, converged / steps, error, c.state_hash());
+        return std::make_tuple(iterations / steps, converged / steps, error, state_hash(c.system()));
     };
     const auto [i1, c1, e1, h1] = shear(1);
     const auto [i2, c2, e2, h2] = shear(2);

@@ -2,7 +2,7 @@
 // Failure detection during a run: an observer for ShearCell::shear_to that
 // stops the run, by throwing gouge::Error with the step, the quantity and its
 // bound, as soon as
-//   - a stress, a position or a velocity is NaN or infinite;
+//   - an impulse, the thickness, a position or a velocity is NaN or infinite;
 //   - the largest overlap exceeds `max_overlap` (in units of d);
 //   - the solver has hit its iteration cap on `max_unconverged_steps`
 //     consecutive steps;
@@ -39,9 +39,15 @@ public:
     void operator()(const CellSample& c, const Cell& cell) {
         ++step_;
         const auto& r = c.report;
-        if (!std::isfinite(c.inv.p) || !std::isfinite(c.inv.q) || !std::isfinite(c.thickness))
-            fail(fmt::format("the stress or the thickness is not finite (p = {}, q = {}, H = {})", c.inv.p, c.inv.q,
-                             c.thickness));
+        if (!std::isfinite(c.thickness)) fail(fmt::format("the thickness is not finite (H = {})", c.thickness));
+        // finite impulses and positions make a finite stress (measured only when sampled)
+        auto check_impulses = [&](const auto& group, const char* what) {
+            for (const auto& row : group.rows)
+                for (double x : row.R)
+                    if (!std::isfinite(x)) fail(fmt::format("a {} contact's impulse is not finite", what));
+        };
+        check_impulses(cell.stepper().pair_contacts(), "particle");
+        check_impulses(cell.stepper().wall_contacts(), "wall");
         if (s_.max_overlap > 0.0 && r.max_overlap > s_.max_overlap)
             fail(fmt::format("the largest overlap is {:.4g} d, beyond the bound {:.4g} d (--max-overlap)",
                              r.max_overlap, s_.max_overlap));

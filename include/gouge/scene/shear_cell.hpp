@@ -6,6 +6,10 @@
 // friction law with very large coefficients, so that a touching particle can
 // neither slide nor roll on a wall. Gravity is zero.
 //
+// This header prepares and drives the cell; what is measured of it is
+// cell_measures.hpp, its checkpoint shear_cell_checkpoint.hpp, its state hash
+// state_hash.hpp.
+//
 // Preparation: random sequential placement at a loose solid fraction, then
 // compaction by the top wall under σ_n with frictionless particles (so that
 // the packing is dense and isotropic), until the particles are at rest.
@@ -25,8 +29,6 @@
 #include <string>
 #include <vector>
 
-#include "gouge/analysis/coordination.hpp"
-#include "gouge/analysis/stress.hpp"
 #include "gouge/core/hash.hpp"
 #include "gouge/collide/polygon_polygon.hpp"
 #include "gouge/law/coulomb.hpp"
@@ -82,18 +84,14 @@ struct ShearCellSettings {
     }
 };
 
-/// One sample of the cell's state, taken after a step.
+/// What one shear step reports: the strain, time and thickness after it and
+/// the solver's report. The analysis of the state (stress, ν, z, …) is not
+/// computed here: an observer that samples calls measure(cell)
+/// (cell_measures.hpp).
 struct CellSample {
     double strain = 0.0, time = 0.0;
-    Tensor2 stress;                ///< σ from the contacts
-    StressInvariants inv;          ///< p, q, q/p, direction, asymmetry
-    double solid_fraction = 0.0;   ///< ν = V_p / V
-    Coordination z;                ///< coordination numbers
-    double wall_syy = 0.0;         ///< −F_y / L on the particles from the top wall
-    double wall_sxy = 0.0;         ///< −F_x / L likewise (the wall's shear traction)
-    double thickness = 0.0;        ///< H
-    double inertial_number = 0.0;  ///< γ̇ d √(ρ/p) with the measured p
-    StepReport report;             ///< the step's solver report
+    double thickness = 0.0;  ///< H
+    StepReport report;       ///< the step's solver report
 };
 
 /// A sheared packing of shapes S whose particle contacts follow PairLaw.
@@ -200,7 +198,7 @@ public:
         time_ = 0.0;
     }
 
-    /// One shear step and the sample after it.
+    /// One shear step and what it reports.
     CellSample step() {
         CellSample c;
         c.report = stepper_->step(sys_);
@@ -208,32 +206,13 @@ public:
         c.time = time_;
         c.thickness = thickness();
         c.strain = strain();
-        const double volume = width_ * c.thickness;
-        const auto& pairs = stepper_->pair_contacts();
-        const auto& walls = stepper_->wall_contacts();
-        c.stress = stress_tensor(dt_, volume, pairs, walls);
-        c.inv = invariants(c.stress);
-        c.solid_fraction = particle_area_ / volume;
-        c.z = coordination(sys_.particle_count(), pairs, walls);
-        // the top wall's force on the particles (Lees–Edwards: the images' above, across y = H)
-        const std::uint32_t top = top_body();
-        double fx = 0.0, fy = 0.0;
-        auto add_force = [&](const auto& r) {
-            fx += (r.nx * r.R[0] - r.ny * r.R[1]) / dt_;
-            fy += (r.ny * r.R[0] + r.nx * r.R[1]) / dt_;
-        };
-        for (const auto& r : walls.rows)
-            if (r.j == top) add_force(r);
-        for (const auto& r : stepper_->image_contacts().rows) add_force(r);
-        c.wall_sxy = -fx / width_;
-        c.wall_syy = -fy / width_;
-        c.inertial_number = c.inv.p > 0.0 ? shear_rate_ * mean_diameter_ * std::sqrt(s_.density / c.inv.p) : NAN;
         return c;
     }
 
     /// Shears until γ reaches `strain` (or `keep_going()` turns false), calling
     /// every observer as observer(sample, *this) after each step: the analysis
-    /// functors and writers of a run. Returns the steps made.
+    /// functors and writers of a run, which measure(*this) when they sample.
+    /// Returns the steps made.
     template <class KeepGoing, class... Observers>
     long shear_to(double strain, KeepGoing&& keep_going, Observers&&... observers) {
         long steps = 0;
@@ -243,78 +222,6 @@ public:
             (observers(c, *this), ...);
         }
         return steps;
-    }
-
-    /// Writes the state a resumed run needs (after start_shear): poses,
-    /// velocities, walls, time and the warm start of the next step. The
-    /// particles themselves are rebuilt from the settings (same seed).
-    template <class Archive>
-    void save(Archive& a) const {
-        require(stepper_.has_value(), "shear cell: a checkpoint is written while shearing");
-        a.put(radius_hash());
-        std::vector<double> pose;
-        for (const auto& p : sys_.pose) pose.insert(pose.end(), {p.x.x(), p.x.y(), p.theta});
-        a.put(pose);
-        a.put(sys_.motion);
-        a.put(sys_.wall);
-        if (sys_.lees_edwards) {
-            const LeesEdwards& le = *sys_.lees_edwards;
-            a.put(le.height), a.put(le.shift), a.put(le.displacement);
-        }
-        a.put(time_);
-        a.put(initial_overlap_);
-        a.put(static_cast<std::uint8_t>(compacted_));
-        stepper_->save_warm_start(a);
-    }
-    /// Restores what save() wrote into a cell built with the same settings.
-    template <class Archive>
-    void load(Archive& a) {
-        std::uint64_t h = 0;
-        a.get(h);
-        require(h == radius_hash(), "checkpoint: its particles differ from these settings' (another seed or size?)");
-        std::vector<double> pose;
-        a.get(pose);
-        require(pose.size() == 3 * sys_.pose.size(), "checkpoint: the number of particles differs");
-        for (std::size_t i = 0; i < sys_.pose.size(); ++i)
-            sys_.pose[i] = Pose{Vec2{pose[3 * i], pose[3 * i + 1]}, pose[3 * i + 2]};
-        std::vector<BodyMotion> motion;
-        std::vector<HorizontalWall> wall;
-        a.get(motion);
-        a.get(wall);
-        require(motion.size() == sys_.motion.size() && wall.size() == sys_.wall.size(),
-                "checkpoint: the number of bodies differs");
-        sys_.motion = std::move(motion);
-        sys_.wall = std::move(wall);
-        if (sys_.lees_edwards) {
-            LeesEdwards& le = *sys_.lees_edwards;
-            a.get(le.height), a.get(le.shift), a.get(le.displacement);
-            le.shear_rate = shear_rate_;
-        }
-        a.get(time_);
-        a.get(initial_overlap_);
-        std::uint8_t c = 0;
-        a.get(c);
-        compacted_ = c != 0;
-        stepper_.emplace(law_, RoughWall{}, step_settings());
-        stepper_->load_warm_start(a);
-    }
-    /// A hash of the state (poses, velocities, walls): equal hashes, equal trajectories.
-    [[nodiscard]] std::uint64_t state_hash() const {
-        std::uint64_t h = fnv1a_basis;
-        for (const auto& p : sys_.pose) {
-            const double v[3] = {p.x.x(), p.x.y(), p.theta};
-            h = fnv1a(v, sizeof v, h);
-        }
-        h = fnv1a(sys_.motion.data(), sys_.motion.size() * sizeof(BodyMotion), h);
-        for (const auto& w : sys_.wall) {
-            const double v[2] = {w.y, w.shift};
-            h = fnv1a(v, sizeof v, h);
-        }
-        if (sys_.lees_edwards) {
-            const double v[3] = {sys_.lees_edwards->height, sys_.lees_edwards->shift, sys_.lees_edwards->displacement};
-            h = fnv1a(v, sizeof v, h);
-        }
-        return h;
     }
 
     /// γ = Δx / H.
@@ -351,10 +258,17 @@ public:
     [[nodiscard]] const System<S>& system() const { return sys_; }
     /// The shear stepper (after start_shear).
     [[nodiscard]] const Stepper& stepper() const { return *stepper_; }
+    /// The time since the shear started.
+    [[nodiscard]] double time() const { return time_; }
     /// The settings.
     [[nodiscard]] const ShearCellSettings& settings() const { return s_; }
 
 private:
+    template <class Archive, Shape S2, ContactLaw L2>
+    friend void save_checkpoint(Archive&, const ShearCell<S2, L2>&);
+    template <class Archive, Shape S2, ContactLaw L2>
+    friend void load_checkpoint(Archive&, ShearCell<S2, L2>&);
+
     // The body driven at V and loaded by σ_n L: the top wall, or the Lees–Edwards height.
     [[nodiscard]] std::uint32_t top_body() const {
         return sys_.lees_edwards ? sys_.lees_edwards->body : sys_.wall_body(1);
