@@ -3,9 +3,11 @@ find_package(nlohmann_json 3 REQUIRED)  # summary.json: a well-kept, header-only
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(cairo REQUIRED IMPORTED_TARGET cairo)
 
+find_package(CLI11 2 REQUIRED)  # every program's command line and --config files (Debian's libcli11-dev)
+
 add_executable(gouge-shear gouge_shear.cpp)
 target_include_directories(gouge-shear PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # shear/
-target_link_libraries(gouge-shear PRIVATE gouge::gouge gouge_project_options nlohmann_json::nlohmann_json PkgConfig::cairo)
+target_link_libraries(gouge-shear PRIVATE gouge::gouge gouge_project_options nlohmann_json::nlohmann_json PkgConfig::cairo CLI11::CLI11)
 install(TARGETS gouge-shear RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 add_executable(gouge-rolling-work gouge_rolling_work.cpp)

@@ -1,6 +1,7 @@
 // gouge-shear: a polydisperse disk packing sheared between rough walls at
 // constant confining stress, periodic in x (the cell of Estrada et al. 2011).
-// Writes summary.json, timeseries.csv, pdf.csv, network.svg and network.png (and,
+// Writes config.toml (the effective options), summary.json, timeseries.csv,
+// pdf.csv, profiles.csv, network.svg and network.png (and,
 // with --fc2d-at, Siconos fc2d problems of chosen steps) to
 // --out, and VTK snapshots to --out/vtk every --vtk-every steps.
 #include <atomic>
@@ -18,7 +19,6 @@
 
 #include "gouge/gouge.hpp"
 #include "gouge/io/binary_archive.hpp"
-#include "gouge/io/command_line.hpp"
 #include "gouge/io/fc2d_problem.hpp"
 #include "gouge/solver/fc2d_assembly.hpp"
 #include "shear/options.hpp"
@@ -45,6 +45,8 @@ int run(const Options& o, Law law) {
         return 2;
     }
     fs::create_directories(dir);
+    // the effective options: `gouge-shear --config DIR/config.toml --out NEW` repeats this run
+    gouge::write_file_atomically(dir / "config.toml", o.config_toml);
     gouge::ShearCell<S, Law> cell(o.cell, law);
     const auto& s = cell.settings();
     {  // the bulk window must fit in the dense cell: checked before any work, with a dense solid fraction
@@ -72,13 +74,13 @@ int run(const Options& o, Law law) {
             const auto then = nlohmann::json::parse(saved);
             for (const auto& [key, value] : fingerprint.items())
                 if (!then.contains(key) || then[key] != value)
-                    throw gouge::UsageError(fmt::format("--resume: the checkpoint was written with --{} {}, not {}", key,
+                    throw gouge_cli::UsageError(fmt::format("--resume: the checkpoint was written with --{} {}, not {}", key,
                                                         then.contains(key) ? then[key].dump() : "(unset)", value.dump()));
             gouge::load_checkpoint(a, cell);
             st.load(a);
             a.finish();
         } catch (const std::exception& e) {  // options differ, or the file is broken
-            const bool usage = dynamic_cast<const gouge::UsageError*>(&e) != nullptr;
+            const bool usage = dynamic_cast<const gouge_cli::UsageError*>(&e) != nullptr;
             fmt::print(stderr, "gouge-shear: error: {}{}\n", usage ? "" : "--resume: ", e.what());
             return 2;
         }
@@ -215,16 +217,6 @@ int run(const Options& o, Law law) {
     return 0;
 }
 
-// The polygon side counts gouge-shear is built for: a runtime n_s dispatches
-// once, here, to a fully typed simulation.
-#define POLYGON_SIDES 3, 4, 5, 6, 7, 8, 10, 12, 15, 20, 30, 60
-
-bool polygon_sides_supported(int n) {
-    for (int k : {POLYGON_SIDES})
-        if (k == n) return true;
-    return false;
-}
-
 template <int... N>
 int run_polygon(const Options& o, std::integer_sequence<int, N...>) {
     int rc = 2;
@@ -236,104 +228,15 @@ int run_polygon(const Options& o, std::integer_sequence<int, N...>) {
 
 int main(int argc, char** argv) {
     Options o;
-    auto& c = o.cell;
-    long long particles = static_cast<long long>(c.particles);
-    long long seed = static_cast<long long>(c.seed);
-    std::string fc2d_at;
-    gouge::CommandLine cli("gouge-shear",
-                           "Simple shear of polydisperse disks by contact dynamics (Moreau-Jean, NLGS).\n"
-                           "Lengths in nominal diameters d, stresses in sigma_n units, density 1.");
-    cli.option("particles", particles, "number of disks", 2, 10000000)
-        .option("mu-s", o.mu_s, "sliding friction coefficient", 0.0, 1e6)
-        .option("mu-r", o.mu_r, "rolling friction coefficient (0: Coulomb law, no rolling unknown)", 0.0, 1e6)
-        .option("dmin", c.d_min, "smallest diameter / d", 1e-6, 1e6)
-        .option("dmax", c.d_max, "largest diameter / d", 1e-6, 1e6)
-        .option("width", c.width, "cell width L / d (0: square cell)", 0.0, 1e7)
-        .option("pressure", c.pressure, "confining stress sigma_n", 1e-12, 1e12)
-        .option("inertial-number", c.inertial_number, "target inertial number I", 1e-9, 1.0)
-        .option("strain", c.strain, "total shear strain", 1e-9, 1e3)
-        .option("strain-per-step", c.strain_per_step, "strain increment per step (sets dt when --dt is 0)", 1e-12, 0.1)
-        .option("dt", c.dt, "time step (0: from --strain-per-step)", 0.0, 1e6)
-        .option("theta", c.theta, "theta of the Moreau-Jean scheme", 0.5, 1.0)
-        .option("alert", c.alert, "alert distance / d", 0.0, 1.0)
-        .option("tol", c.tolerance, "NLGS tolerance (quad norm)", 1e-14, 1.0)
-        .option("max-iter", c.max_iterations, "NLGS iteration cap", 1, 100000000)
-        .option("wall-mass", c.wall_mass, "mass of the top wall, or of the Lees-Edwards cell's height (0: rho L d)", 0.0, 1e12)
-        .option("seed", seed, "random seed", 0, std::numeric_limits<long long>::max())
-        .option("threads", o.threads, "OpenMP threads of the NLGS strip sweep (any count gives the same trajectory)", 1, 64)
-        .option("shape", o.shape, "particle shape", {"disk", "polygon"})
-        .option("cell", o.cell_kind, "the cell: rough walls (the study's), or wall-free Lees-Edwards",
-                {"walls", "lees-edwards"})
-        .option("sides", o.sides, "sides of the polygons: 3-8, 10, 12, 15, 20, 30 or 60", 3, 60)
-        .option("out", o.out, "output directory")
-        .option("max-overlap", o.guard.max_overlap, "stop when an overlap exceeds this (in d; 0: never)", 0.0, 1e6)
-        .option("max-unconverged-steps", o.guard.max_unconverged_steps,
-                "stop after this many consecutive steps at the iteration cap (0: never)", 0, 1000000000)
-        .option("escape-margin", o.guard.escape_margin,
-                "stop when a centre is this far beyond a wall (in d; 0: never)", 0.0, 1e6)
-        .option("checkpoint-every", o.checkpoint_every,
-                "write checkpoint.bin every K steps (and on SIGINT/SIGTERM; 0: only then)", 0, 1000000000)
-        .option("stop-after-steps", o.stop_after_steps,
-                "stop as if interrupted after K shear steps (tests of --resume; 0: never)", 0, 1000000000)
-        .flag("resume", o.resume, "continue the run whose checkpoint.bin is in --out (same options)")
-        .option("vtk-every", o.vtk_every, "write VTK snapshots every K steps (0: none)", 0, 1000000000)
-        .option("fc2d-at", fc2d_at, "write the pair contacts' problem of these shear steps (K[,K...]) as "
-                "Siconos fc2d files fc2d_step_K.dat (Coulomb law only)")
-        .option("bulk-margin", o.bulk_margin,
-                "bulk window: leave out the layers within this distance of each wall (in d)", 0.0, 1e6)
-        .option("profile-classes", o.profile_classes, "height classes of profiles.csv (0: about one per d)", 0, 100000)
-        .option("pdf-alpha-from", o.pdf.alpha_from, "force PDF: power-law fit range start (f/<f>)", 1e-6, 1.0)
-        .option("pdf-alpha-to", o.pdf.alpha_to, "force PDF: power-law fit range end", 1e-6, 1.0)
-        .option("pdf-beta-from", o.pdf.beta_from, "force PDF: exponential fit range start", 0.0, 100.0)
-        .option("pdf-beta-to", o.pdf.beta_to, "force PDF: exponential fit range end", 0.0, 100.0)
-        .flag("restore-penetration", o.restore_penetration, "gap term g/h: overlaps are pushed apart (--overlap-correction 1)")
-        .option("overlap-correction", c.overlap_correction,
-                "beta in [0, 1]: overlaps enter the gap term as beta g/h (0: left alone; 1: --restore-penetration)", 0.0, 1.0)
-        .flag("quiet", o.quiet, "no progress lines");
+    CLI::App app("Simple shear of polydisperse disks or polygons by contact dynamics (Moreau-Jean, NLGS). "
+                 "Lengths in nominal diameters d, stresses in sigma_n units, density 1.",
+                 "gouge-shear");
+    gouge_cli::configure(app);
+    declare_options(app, o);
+    if (const auto status = gouge_cli::parse(app, argc, argv)) return *status;
     try {
-        if (!cli.parse(argc, argv, std::cout)) return 0;
-        c.particles = static_cast<std::size_t>(particles);
-        c.seed = static_cast<std::uint64_t>(seed);
-        c.threads = o.threads;
-        c.lees_edwards = o.cell_kind == "lees-edwards";
-        if (o.restore_penetration) {
-            if (cli.given("overlap-correction") && c.overlap_correction != 1.0)
-                throw gouge::UsageError("--restore-penetration is --overlap-correction 1; give one of them");
-            c.overlap_correction = 1.0;
-        }
-        if (c.d_min > c.d_max) throw gouge::UsageError("--dmin (" + fmt::format("{}", c.d_min) +
-                                                       ") must not exceed --dmax (" + fmt::format("{}", c.d_max) + ")");
-        if (o.out.empty()) throw gouge::UsageError("--out: the output directory must not be empty");
-        if (o.shape == "polygon" && !polygon_sides_supported(o.sides))
-            throw gouge::UsageError(fmt::format("--sides: {} is not supported (3-8, 10, 12, 15, 20, 30 or 60)", o.sides));
-        if (o.shape == "polygon" && o.mu_r > 0.0)
-            throw gouge::UsageError("--mu-r: rolling friction is for disks; polygons resist rolling by their shape");
-        if (o.pdf.alpha_from >= o.pdf.alpha_to)
-            throw gouge::UsageError("--pdf-alpha-from must be below --pdf-alpha-to");
-        if (o.pdf.beta_from >= o.pdf.beta_to) throw gouge::UsageError("--pdf-beta-from must be below --pdf-beta-to");
-        if (cli.given("sides") && o.shape != "polygon") throw gouge::UsageError("--sides needs --shape polygon");
-        if (o.profile_classes != 0 && o.profile_classes < 3)
-            throw gouge::UsageError(fmt::format("--profile-classes: {} is too few (0: automatic, or at least 3)",
-                                                o.profile_classes));
-        if (o.cell_kind == "lees-edwards" && o.threads > 1)
-            throw gouge::UsageError(fmt::format("--threads {}: the Lees-Edwards cell solves on one thread (the NLGS "
-                                                "strips do not wrap in y yet); run it with --threads 1", o.threads));
-        if (!fc2d_at.empty()) {
-            if (o.cell_kind == "lees-edwards")
-                throw gouge::UsageError("--fc2d-at: the Lees-Edwards cell's contacts across its boundary involve the "
-                                        "cell's height, which an fc2d problem cannot hold; use it with --cell walls");
-            if (o.mu_r > 0.0)
-                throw gouge::UsageError("--fc2d-at: fc2d problems have no rolling unknown; use it with --mu-r 0");
-            for (const std::string& item : gouge::comma_items(fc2d_at)) {
-                long k = 0;
-                const auto r = std::from_chars(item.data(), item.data() + item.size(), k);
-                if (item.empty() || r.ec != std::errc() || r.ptr != item.data() + item.size() || k < 1)
-                    throw gouge::UsageError(fmt::format("--fc2d-at: '{}' is not a step number >= 1", item));
-                o.fc2d_at.push_back(k);
-            }
-        }
-        c.validate();
-    } catch (const std::runtime_error& e) {  // gouge::UsageError and gouge::Error: bad input
+        finish_options(app, o);
+    } catch (const std::runtime_error& e) {  // gouge_cli::UsageError and gouge::Error: bad input
         fmt::print(stderr, "gouge-shear: error: {}\n", e.what());
         return 2;
     }

@@ -28,6 +28,8 @@ if(TARGET gouge-shear)
   add_test(NAME cli.bad_options COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:gouge-shear>)
   add_test(NAME cli.small_run COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gouge-shear>
            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/small-run -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/small_run.cmake)
+  add_test(NAME cli.config_rerun COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gouge-shear>
+           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/config-rerun -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/config_rerun.cmake)
   add_test(NAME cli.resume COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/resume.sh $<TARGET_FILE:gouge-shear>)
   # the reference build of the recorded trajectory hash: g++ 12, Release, no sanitizers
   if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_GREATER_EQUAL 12

@@ -11,10 +11,10 @@ source "$(dirname "$0")/expect_error.sh"
 expect_error "mu-s" --mu-s -0.1
 expect_error "mu-r" --mu-r -1
 expect_error "dmin" --dmin 2.5 --dmax 2.4
-expect_error "unknown option --frobnicate" --frobnicate 3
+expect_error "not expected: 3 --frobnicate" --frobnicate 3
 expect_error "particles" --particles abc
 expect_error "strain" --strain 1e
-expect_error "needs a value" --particles
+expect_error "particles: 1 required" --particles
 expect_error "threads" --threads 0
 expect_error "threads" --threads 65
 expect_error "inertial-number" --inertial-number 2
@@ -22,12 +22,17 @@ expect_error "sides: 9 is not supported" --shape polygon --sides 9
 expect_error "sides" --shape polygon --sides 2
 expect_error "needs --shape polygon" --sides 6
 expect_error "rolling friction is for disks" --shape polygon --sides 6 --mu-r 0.1
-expect_error "not one of" --shape ellipse
+expect_error "shape: ellipse not in {disk,polygon}" --shape ellipse
 expect_error "max-overlap" --max-overlap -1
 expect_error "max-unconverged-steps" --max-unconverged-steps -3
-expect_error "fc2d-at: 'x' is not a step number" --fc2d-at 3,x
-expect_error "fc2d-at: '0' is not a step number" --fc2d-at 0
-expect_error "fc2d-at: '' is not a step number" --fc2d-at 3,,4
+expect_error "fc2d-at: 'x' is not a number" --fc2d-at 3,x
+expect_error "fc2d-at: 0 is out of range \[1, " --fc2d-at 0
+expect_error "config.toml was not readable" --config /nonexistent/config.toml
+printf 'frobnicate=3\n' > "$work/unknown.toml"
+expect_error "frobnicate" --config "$work/unknown.toml"
+printf 'particles=abc\n' > "$work/malformed.toml"
+expect_error "particles: 'abc' is not a number" --config "$work/malformed.toml"
+expect_error "tol: 'abc' is not a number" --tol abc
 expect_error "no rolling unknown" --fc2d-at 3 --mu-r 0.1
 expect_error "Lees-Edwards cell solves on one thread" --cell lees-edwards --threads 2
 "$exe" --help | grep -q -- "--mu-r" || { echo "FAIL: --help lists no --mu-r"; fail=1; }
