@@ -37,6 +37,15 @@ if(GOUGE_SANITIZE)
   target_compile_definitions(gouge_project_options INTERFACE GOUGE_SANITIZED)
 endif()
 
+# --- what the programs (examples, benchmarks) share: CLI11 and examples/common/ ---
+if(GOUGE_BUILD_EXAMPLES OR GOUGE_BUILD_BENCHMARKS)
+  # every program's command line and --config files: a well-kept parser from Debian (libcli11-dev)
+  find_package(CLI11 2 REQUIRED)
+  add_library(gouge_program_options INTERFACE)
+  target_include_directories(gouge_program_options INTERFACE ${PROJECT_SOURCE_DIR}/examples)  # common/cli.hpp
+  target_link_libraries(gouge_program_options INTERFACE CLI11::CLI11)
+endif()
+
 if(GOUGE_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()

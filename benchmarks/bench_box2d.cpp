@@ -140,15 +140,17 @@ int main(int argc, char** argv) {
     int iterations = 50, steps = 200, warm = 300, threads = 1;
     std::string shape = "disk";
     gouge::bench::Provenance where;
-    gouge::CommandLine cli("gouge-bench-box2d", "gouge and Box2D on the same settling box, side by side.");
-    cli.option("particles", particles, "particles", 10, 1000000)
-        .option("shape", shape, "disk or octagon", {"disk", "octagon"})
-        .option("iterations", iterations, "solver iterations per step (both engines)", 1, 100000)
-        .option("steps", steps, "timed steps", 1, 1000000)
-        .option("warmup", warm, "untimed settling steps before", 0, 1000000)
-        .option("threads", threads, "gouge's NLGS threads (Box2D 2.4 steps on one)", 1, 64);
-    gouge::bench::add_provenance(cli, where);
-    if (const auto status = gouge::bench::parse_or_exit(cli, argc, argv, "gouge-bench-box2d")) return *status;
+    CLI::App app("gouge and Box2D on the same settling box, side by side.", "gouge-bench-box2d");
+    gouge_cli::configure(app, false);
+    using gouge_cli::number;
+    number(app, "particles", particles, "particles", 10, 1000000);
+    app.add_option("--shape", shape, "disk or octagon")->check(CLI::IsMember({"disk", "octagon"}));
+    number(app, "iterations", iterations, "solver iterations per step (both engines)", 1, 100000);
+    number(app, "steps", steps, "timed steps", 1, 1000000);
+    number(app, "warmup", warm, "untimed settling steps before", 0, 1000000);
+    number(app, "threads", threads, "gouge's NLGS threads (Box2D 2.4 steps on one)", 1, 64);
+    gouge::bench::add_provenance(app, where);
+    if (const auto status = gouge_cli::parse(app, argc, argv)) return *status;
     const std::string& commit = where.commit;
     const std::string& machine = where.machine;
     if (where.header)

@@ -1,14 +1,12 @@
 #pragma once
 // What every benchmark's command line shares: the commit and the machine that
-// its CSV rows carry, the --header flag, and the parse that turns a bad option
-// into a one-line error and exit status 2.
-#include <iostream>
-#include <optional>
+// its CSV rows carry and the --header flag, on CLI11 with the programs'
+// conventions (examples/common/cli.hpp: a bad option is one line and exit 2).
 #include <string>
 
-#include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
-#include "gouge/io/command_line.hpp"
+#include "common/cli.hpp"
 
 namespace gouge::bench {
 
@@ -19,23 +17,11 @@ struct Provenance {
     bool header = false;              ///< print the CSV header first
 };
 
-/// Adds --commit, --machine and --header to `cli`.
-inline CommandLine& add_provenance(CommandLine& cli, Provenance& p) {
-    return cli.option("commit", p.commit, "commit measured (for the CSV)")
-        .option("machine", p.machine, "machine measured on (for the CSV)")
-        .flag("header", p.header, "print the CSV header first");
-}
-
-/// Parses the command line: nothing to go on, or the exit status to return
-/// at once (0 after --help, 2 after a bad option, with its one-line error).
-inline std::optional<int> parse_or_exit(CommandLine& cli, int argc, char** argv, const char* program) {
-    try {
-        if (!cli.parse(argc, argv, std::cout)) return 0;
-    } catch (const std::exception& e) {
-        fmt::print(stderr, "{}: error: {}\n", program, e.what());
-        return 2;
-    }
-    return std::nullopt;
+/// Adds --commit, --machine and --header to `app`.
+inline void add_provenance(CLI::App& app, Provenance& p) {
+    app.add_option("--commit", p.commit, "commit measured (for the CSV)");
+    app.add_option("--machine", p.machine, "machine measured on (for the CSV)");
+    app.add_flag("--header", p.header, "print the CSV header first");
 }
 
 }  // namespace gouge::bench

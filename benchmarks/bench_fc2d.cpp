@@ -13,7 +13,7 @@
 
 #include <fmt/format.h>
 
-#include "gouge/io/command_line.hpp"
+#include "common/cli.hpp"
 #include "gouge/io/fc2d_problem.hpp"
 #include "gouge/solver/fc2d_solvers.hpp"
 
@@ -88,21 +88,17 @@ int main(int argc, char** argv) {
     long long max_iter = 100000;
     double tol = 1e-8;
     int repeat = 3;
-    gouge::CommandLine cli("gouge-bench-fc2d", "Times the fc2d solvers (and Siconos's NSGS when built with it).\n"
-                          "Compressed-column problems reach Siconos as sparse-block text (its fc2d_driver takes no CSC).");
-    cli.positional("DIR", dir)
-        .option("max-iter", max_iter, "iteration cap of every solver", 1, 1000000000LL)
-        .option("tol", tol, "tolerance on the natural-map error / |q|", 1e-300, 1.0)
-        .option("repeat", repeat, "runs per case (the fastest is kept)", 1, 1000)
-        .option("commit", commit, "commit measured")
-        .option("machine", machine, "machine measured on");
-    try {
-        if (!cli.parse(argc, argv, std::cout)) return 0;
-        if (!cli.positional_given()) throw gouge::UsageError("no problem directory given");
-    } catch (const std::exception& e) {
-        fmt::print(stderr, "gouge-bench-fc2d: error: {}\n", e.what());
-        return 2;
-    }
+    CLI::App app("Times the fc2d solvers (and Siconos's NSGS when built with it). Compressed-column problems reach "
+                 "Siconos as sparse-block text (its fc2d_driver takes no CSC).",
+                 "gouge-bench-fc2d");
+    gouge_cli::configure(app, false);
+    app.add_option("DIR", dir, "directory of problem files (.dat)")->required()->check(CLI::ExistingDirectory);
+    gouge_cli::number(app, "max-iter", max_iter, "iteration cap of every solver", 1, 1e9);
+    gouge_cli::number(app, "tol", tol, "tolerance on the natural-map error / |q|", 1e-300, 1.0);
+    gouge_cli::number(app, "repeat", repeat, "runs per case (the fastest is kept)", 1, 1000);
+    app.add_option("--commit", commit, "commit measured");
+    app.add_option("--machine", machine, "machine measured on");
+    if (const auto status = gouge_cli::parse(app, argc, argv)) return *status;
     std::vector<fs::path> files;
     for (const auto& e : fs::directory_iterator(dir))
         if (e.path().extension() == ".dat") files.push_back(e.path());

@@ -28,8 +28,10 @@
 #include <random>
 #include <string>
 
+#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "common/cli.hpp"
 #include "gouge/gouge.hpp"
 
 namespace {
@@ -283,26 +285,13 @@ int main(int argc, char** argv) {
     benchmark::Initialize(&argc, argv);  // takes the --benchmark_* flags out of argv
     std::string commit = "unknown", machine = "unknown";
     long max_particles = 100000;
-    for (int k = 1; k < argc; ++k) {
-        const std::string a = argv[k];
-        const bool has_value = k + 1 < argc;
-        if (a == "--commit" && has_value) {
-            commit = argv[++k];
-        } else if (a == "--machine" && has_value) {
-            machine = argv[++k];
-        } else if (a == "--max-particles" && has_value) {
-            const char* v = argv[++k];
-            const auto r = std::from_chars(v, v + std::strlen(v), max_particles);
-            if (r.ec != std::errc() || *r.ptr != '\0' || max_particles < 1000 || max_particles > 100000) {
-                fmt::print(stderr, "gouge-bench-micro: error: --max-particles: '{}' is not in 1000..100000\n", v);
-                return 2;
-            }
-        } else {
-            fmt::print(stderr, "gouge-bench-micro: error: unknown option {} (--commit C, --machine M, "
-                               "--max-particles N, or Google Benchmark's --benchmark_* flags)\n", a);
-            return 2;
-        }
-    }
+    CLI::App app("Micro-benchmarks of the parts of a step (Google Benchmark; its --benchmark_* flags also apply).",
+                 "gouge-bench-micro");
+    gouge_cli::configure(app, false);
+    app.add_option("--commit", commit, "commit measured (in the output's context)");
+    app.add_option("--machine", machine, "machine measured on (in the output's context)");
+    gouge_cli::number(app, "max-particles", max_particles, "largest tiled cell of the step benchmarks", 1000, 100000);
+    if (const auto status = gouge_cli::parse(app, argc, argv)) return *status;
     benchmark::AddCustomContext("commit", commit);
     benchmark::AddCustomContext("machine", machine);
     register_all(max_particles);

@@ -63,18 +63,20 @@ int main(int argc, char** argv) {
     std::string shape = "disk";
     int sides = 8;
     gouge::bench::Provenance where;
-    gouge::CommandLine cli("gouge-bench-shear-step", "Times shear-cell steps of a disk packing.");
-    cli.option("particles", n, "number of disks", 2, 100000000)
-        .option("mu-r", mu_r, "rolling friction (0: Coulomb law)", 0.0, 10.0)
-        .option("shape", shape, "particle shape", {"disk", "polygon"})
-        .option("sides", sides, "polygon sides (3, 4, 6 or 8)", 3, 8)
-        .option("steps", steps, "timed steps", 1, 100000000)
-        .option("warmup-strain", warmup, "strain sheared before timing", 0.0, 10.0)
-        .option("threads", threads, "NLGS threads", 1, 256)
-        .flag("lees-edwards", lees_edwards, "the wall-free Lees-Edwards cell (default: the walls)")
-        .option("compaction-steps", compaction_steps, "cap on the compaction steps of the preparation", 1, 1000000);
-    gouge::bench::add_provenance(cli, where);
-    if (const auto status = gouge::bench::parse_or_exit(cli, argc, argv, "gouge-bench-shear-step")) return *status;
+    CLI::App app("Times shear-cell steps of a disk packing.", "gouge-bench-shear-step");
+    gouge_cli::configure(app, false);
+    using gouge_cli::number;
+    number(app, "particles", n, "number of disks", 2, 100000000);
+    number(app, "mu-r", mu_r, "rolling friction (0: Coulomb law)", 0.0, 10.0);
+    app.add_option("--shape", shape, "particle shape")->check(CLI::IsMember({"disk", "polygon"}));
+    number(app, "sides", sides, "polygon sides (3, 4, 6 or 8)", 3, 8);
+    number(app, "steps", steps, "timed steps", 1, 100000000);
+    number(app, "warmup-strain", warmup, "strain sheared before timing", 0.0, 10.0);
+    number(app, "threads", threads, "NLGS threads", 1, 256);
+    app.add_flag("--lees-edwards", lees_edwards, "the wall-free Lees-Edwards cell (default: the walls)");
+    number(app, "compaction-steps", compaction_steps, "cap on the compaction steps of the preparation", 1, 1000000);
+    gouge::bench::add_provenance(app, where);
+    if (const auto status = gouge_cli::parse(app, argc, argv)) return *status;
     const std::string& commit = where.commit;
     const std::string& machine = where.machine;
     if (where.header)

@@ -13,7 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "gouge/io/atomic_file.hpp"
-#include "gouge/io/command_line.hpp"
+#include "common/cli.hpp"
 #include "gouge/io/fc2d_problem.hpp"
 #include "gouge/solver/fc2d_solvers.hpp"
 
@@ -21,16 +21,17 @@ int main(int argc, char** argv) {
     std::string file, solver = "nlgs-newton", out;
     gouge::Fc2dSettings s;
     long long max_iter = s.max_iterations;
-    gouge::CommandLine cli("gouge-fc2d", "Solves a 2D frictional contact problem (Siconos text format) and prints JSON.");
-    cli.positional("FILE", file)
-        .option("solver", solver, "nlgs (Gauss-Seidel) or nlgs-newton (then active-set Newton)", {"nlgs", "nlgs-newton"})
-        .option("tol", s.tolerance, "tolerance on the natural-map error / |q|", 1e-300, 1.0)
-        .option("max-iter", max_iter, "iteration cap (sweeps)", 1, 1000000000LL)
-        .option("out", out, "write the solution: r then u, one value a line");
+    CLI::App app("Solves a 2D frictional contact problem (Siconos text format) and prints JSON.", "gouge-fc2d");
+    gouge_cli::configure(app, false);
+    app.add_option("FILE", file, "the problem file (Siconos fc2d text format)")->required();
+    app.add_option("--solver", solver, "nlgs (Gauss-Seidel) or nlgs-newton (then active-set Newton)")
+        ->check(CLI::IsMember({"nlgs", "nlgs-newton"}));
+    gouge_cli::number(app, "tol", s.tolerance, "tolerance on the natural-map error / |q|", 1e-300, 1.0);
+    gouge_cli::number(app, "max-iter", max_iter, "iteration cap (sweeps)", 1, 1e9);
+    app.add_option("--out", out, "write the solution: r then u, one value a line");
+    if (const auto status = gouge_cli::parse(app, argc, argv)) return *status;
     gouge::Fc2dProblem p;
     try {
-        if (!cli.parse(argc, argv, std::cout)) return 0;
-        if (!cli.positional_given()) throw gouge::UsageError("no problem file given (usage: gouge-fc2d FILE [options])");
         s.max_iterations = static_cast<long>(max_iter);
         p = gouge::read_fc2d(file);
     } catch (const std::exception& e) {

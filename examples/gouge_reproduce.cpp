@@ -34,7 +34,7 @@
 
 #include "gouge/core/error.hpp"
 #include "gouge/io/atomic_file.hpp"
-#include "gouge/io/command_line.hpp"
+#include "common/cli.hpp"
 #include "gouge/io/csv_writer.hpp"
 #include "gouge/version.hpp"
 
@@ -76,7 +76,7 @@ struct Case {
 
 std::vector<double> parse_list(const std::string& option, const std::string& text) {
     std::vector<double> v;
-    for (const std::string& item : gouge::comma_items(text)) {
+    for (const std::string& item : gouge_cli::comma_items(text)) {
         if (item.empty()) continue;
         std::size_t used = 0;
         double x = 0.0;
@@ -86,7 +86,7 @@ std::vector<double> parse_list(const std::string& option, const std::string& tex
             used = 0;
         }
         if (used != item.size() || !std::isfinite(x))
-            throw gouge::UsageError(fmt::format("--{}: '{}' is not a number", option, item));
+            throw gouge_cli::UsageError(fmt::format("--{}: '{}' is not a number", option, item));
         v.push_back(x);
     }
     return v;
@@ -106,13 +106,13 @@ std::vector<Case> make_cases(const Options& o) {
     const std::string cell_suffix = o.cell == "walls" ? "" : "_lees-edwards";
     for (long long seed = 1; seed <= o.seeds; ++seed) {
         for (double m : parse_list("mu-r", o.mu_r)) {
-            if (m < 0.0 || m > 10.0) throw gouge::UsageError(fmt::format("--mu-r: {} is outside [0, 10]", m));
+            if (m < 0.0 || m > 10.0) throw gouge_cli::UsageError(fmt::format("--mu-r: {} is outside [0, 10]", m));
             cases.push_back({fmt::format("disks_mur{:.4g}_seed{}{}", m, seed, cell_suffix), "disks", m, 0, seed});
         }
         for (double n : parse_list("sides", o.sides)) {
             const int k = static_cast<int>(n);
             if (k != n || (!(k >= 3 && k <= 8) && k != 10 && k != 12 && k != 15 && k != 20 && k != 30 && k != 60))
-                throw gouge::UsageError(fmt::format("--sides: {} is not supported (3-8, 10, 12, 15, 20, 30 or 60)", n));
+                throw gouge_cli::UsageError(fmt::format("--sides: {} is not supported (3-8, 10, 12, 15, 20, 30 or 60)", n));
             cases.push_back({fmt::format("polygons_ns{:02d}_seed{}{}", k, seed, cell_suffix), "polygons", 0.0, k, seed});
         }
     }
@@ -442,44 +442,49 @@ int run_all(const Options& o, const std::vector<Case>& cases) {
 
 int main(int argc, char** argv) {
     Options o;
-    gouge::CommandLine cli("gouge-reproduce",
-                           "Runs the study's disk (mu_r) and polygon (n_s) shear cells with gouge-shear, then collects\n"
-                           "results.csv and points.csv. Defaults are the study's: 7500 particles, strain 5, mu_s 0.4.");
-    cli.option("mu-r", o.mu_r, "rolling friction coefficients of the disk set, comma-separated ('' for none)")
-        .option("sides", o.sides, "side counts of the polygon set, comma-separated ('' for none)")
-        .option("seeds", o.seeds, "runs per point (seeds 1..K)", 1, 1000)
-        .option("particles", o.particles, "particles per run", 2, 10000000)
-        .option("strain", o.strain, "shear strain of each run (averages over its last half)", 1e-6, 1e3)
-        .option("mu-s", o.mu_s, "sliding friction coefficient", 0.0, 1e6)
-        .option("jobs", o.jobs, "runs at a time (0: cores / threads)", 0, 4096)
-        .option("threads", o.threads, "NLGS threads of each run (gouge-shear --threads)", 1, 64)
-        .option("out", o.out, "output directory")
-        .option("gouge-shear", o.shear_exe, "the gouge-shear program (default: beside this one)")
-        .option("overlap-correction", o.overlap_correction,
-                "beta of every run's gap term beta g/h for overlaps (0: max(g,0)/h, overlaps drift to 10-25 % of d "
-                "for squares and triangles over a strain of 2)", 0.0, 1.0)
-        .option("cell", o.cell, "the cell of every run: the study's rough walls, or wall-free Lees-Edwards",
-                {"walls", "lees-edwards"})
-        .option("shear-args", o.shear_args, "further gouge-shear options for every run, e.g. '--tol 1e-4'")
-        .flag("list", o.list, "print one gouge-shear command per run (for GNU parallel or a job array) and stop")
-        .flag("resume", o.resume, "continue an interrupted reproduction (what it does anyway: done runs are skipped, "
-                                  "interrupted ones resumed)")
-        .flag("collect", o.collect_only, "only collect the completed runs in --out into results.csv and points.csv");
+    CLI::App app("Runs the study's disk (mu_r) and polygon (n_s) shear cells with gouge-shear, then collects "
+                 "results.csv and points.csv. Defaults are the study's: 7500 particles, strain 5, mu_s 0.4.",
+                 "gouge-reproduce");
+    gouge_cli::configure(app);
+    using gouge_cli::number;
+    app.add_option("--mu-r", o.mu_r, "rolling friction coefficients of the disk set, comma-separated ('' for none)");
+    app.add_option("--sides", o.sides, "side counts of the polygon set, comma-separated ('' for none)");
+    number(app, "seeds", o.seeds, "runs per point (seeds 1..K)", 1, 1000);
+    number(app, "particles", o.particles, "particles per run", 2, 10000000);
+    number(app, "strain", o.strain, "shear strain of each run (averages over its last half)", 1e-6, 1e3);
+    number(app, "mu-s", o.mu_s, "sliding friction coefficient", 0.0, 1e6);
+    number(app, "jobs", o.jobs, "runs at a time (0: cores / threads)", 0, 4096);
+    number(app, "threads", o.threads, "NLGS threads of each run (gouge-shear --threads)", 1, 64);
+    app.add_option("--out", o.out, "output directory");
+    app.add_option("--gouge-shear", o.shear_exe, "the gouge-shear program (default: beside this one)");
+    number(app, "overlap-correction", o.overlap_correction,
+           "beta of every run's gap term beta g/h for overlaps (0: max(g,0)/h, overlaps drift to 10-25 % of d "
+           "for squares and triangles over a strain of 2)", 0.0, 1.0);
+    app.add_option("--cell", o.cell, "the cell of every run: the study's rough walls, or wall-free Lees-Edwards")
+        ->check(CLI::IsMember({"walls", "lees-edwards"}));
+    app.add_option("--shear-args", o.shear_args, "further gouge-shear options for every run, e.g. '--tol 1e-4'");
+    app.add_flag("--list", o.list, "print one gouge-shear command per run (for GNU parallel or a job array) and stop")
+        ->configurable(false);
+    app.add_flag("--resume", o.resume, "continue an interrupted reproduction (what it does anyway: done runs are "
+                                       "skipped, interrupted ones resumed)")
+        ->configurable(false);
+    app.add_flag("--collect", o.collect_only, "only collect the completed runs in --out into results.csv and points.csv")
+        ->configurable(false);
+    if (const auto status = gouge_cli::parse(app, argc, argv)) return *status;
     std::vector<Case> cases;
     try {
-        if (!cli.parse(argc, argv, std::cout)) return 0;
-        if (o.out.empty()) throw gouge::UsageError("--out: the output directory must not be empty");
+        if (o.out.empty()) throw gouge_cli::UsageError("--out: the output directory must not be empty");
         if (o.cell == "lees-edwards" && o.threads > 1)
-            throw gouge::UsageError("--threads: the Lees-Edwards cell solves on one thread; run more at a time with "
+            throw gouge_cli::UsageError("--threads: the Lees-Edwards cell solves on one thread; run more at a time with "
                                     "--jobs instead");
-        if (o.list && o.collect_only) throw gouge::UsageError("--list and --collect exclude each other");
+        if (o.list && o.collect_only) throw gouge_cli::UsageError("--list and --collect exclude each other");
         if (o.shear_exe.empty()) o.shear_exe = default_shear_exe(argv[0]).string();
         o.shear_exe = fs::absolute(o.shear_exe).string();
         if (!o.collect_only && access(o.shear_exe.c_str(), X_OK) != 0)
-            throw gouge::UsageError("--gouge-shear: " + o.shear_exe + " is not an executable program");
+            throw gouge_cli::UsageError("--gouge-shear: " + o.shear_exe + " is not an executable program");
         cases = make_cases(o);
-        if (cases.empty()) throw gouge::UsageError("no runs: both --mu-r and --sides are empty");
-    } catch (const gouge::UsageError& e) {
+        if (cases.empty()) throw gouge_cli::UsageError("no runs: both --mu-r and --sides are empty");
+    } catch (const gouge_cli::UsageError& e) {
         fmt::print(stderr, "gouge-reproduce: error: {}\n", e.what());
         return 2;
     } catch (const gouge::Error& e) {
@@ -504,6 +509,7 @@ int main(int argc, char** argv) {
                                 {"strain", o.strain}, {"mu_s", o.mu_s}, {"shear_args", o.shear_args},
                                 {"version", gouge::version_string}};
         gouge::write_file_atomically(fs::path(o.out) / "reproduce.json", settings.dump(2) + "\n");
+        gouge::write_file_atomically(fs::path(o.out) / "config.toml", gouge_cli::config_text(app));
         struct sigaction sa {};
         sa.sa_handler = on_signal;  // no SA_RESTART: waitpid returns on a signal
         sigaction(SIGINT, &sa, nullptr);

@@ -15,7 +15,7 @@
 #include <fmt/format.h>
 
 #include "gouge/gouge.hpp"
-#include "gouge/io/command_line.hpp"
+#include "common/cli.hpp"
 
 namespace {
 
@@ -95,25 +95,27 @@ int dispatch(const Options& o, std::integer_sequence<int, N...>) {
 
 int main(int argc, char** argv) {
     Options o;
-    gouge::CommandLine cli("gouge-rolling-work",
-                           "Work to roll a disk (rolling friction) or a regular polygon over its perimeter.");
-    cli.option("shape", o.shape, "particle shape", {"disk", "polygon"})
-        .option("sides", o.sides, "polygon sides: 3-20, 24, 30, 40 or 60", 3, 60)
-        .option("mu-r", o.mu_r, "rolling friction of the disk", 0.0, 10.0)
-        .option("load", o.load, "vertical load N", 1e-9, 1e9)
-        .option("radius", o.radius, "radius (polygons: circumradius)", 1e-6, 1e6)
-        .option("velocity", o.velocity, "driving velocity (slow: quasi-static)", 1e-9, 1e3)
-        .option("steps", o.steps, "time steps over the perimeter", 100, 100000000)
-        .option("csv", o.csv, "output CSV of T against the rotation angle");
+    CLI::App app("Work to roll a disk (rolling friction) or a regular polygon over its perimeter.",
+                 "gouge-rolling-work");
+    gouge_cli::configure(app, false);
+    using gouge_cli::number;
+    app.add_option("--shape", o.shape, "particle shape")->check(CLI::IsMember({"disk", "polygon"}));
+    number(app, "sides", o.sides, "polygon sides: 3-20, 24, 30, 40 or 60", 3, 60);
+    number(app, "mu-r", o.mu_r, "rolling friction of the disk", 0.0, 10.0);
+    number(app, "load", o.load, "vertical load N", 1e-9, 1e9);
+    number(app, "radius", o.radius, "radius (polygons: circumradius)", 1e-6, 1e6);
+    number(app, "velocity", o.velocity, "driving velocity (slow: quasi-static)", 1e-9, 1e3);
+    number(app, "steps", o.steps, "time steps over the perimeter", 100, 100000000);
+    app.add_option("--csv", o.csv, "output CSV of T against the rotation angle");
+    if (const auto status = gouge_cli::parse(app, argc, argv)) return *status;
     try {
-        if (!cli.parse(argc, argv, std::cout)) return 0;
         bool ok = false;
         for (int k : {ROLLING_SIDES}) ok |= k == o.sides;
         if (o.shape == "polygon" && !ok)
-            throw gouge::UsageError(fmt::format("--sides: {} is not supported (3-20, 24, 30, 40 or 60)", o.sides));
-        if (o.shape == "disk" && cli.given("sides")) throw gouge::UsageError("--sides needs --shape polygon");
-        if (o.shape == "polygon" && cli.given("mu-r")) throw gouge::UsageError("--mu-r is for --shape disk");
-    } catch (const gouge::UsageError& e) {
+            throw gouge_cli::UsageError(fmt::format("--sides: {} is not supported (3-20, 24, 30, 40 or 60)", o.sides));
+        if (o.shape == "disk" && app.count("--sides") > 0) throw gouge_cli::UsageError("--sides needs --shape polygon");
+        if (o.shape == "polygon" && app.count("--mu-r") > 0) throw gouge_cli::UsageError("--mu-r is for --shape disk");
+    } catch (const gouge_cli::UsageError& e) {
         fmt::print(stderr, "gouge-rolling-work: error: {}\n", e.what());
         return 2;
     }

@@ -14,6 +14,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -26,6 +27,19 @@ class UsageError : public std::runtime_error {
 public:
     explicit UsageError(const std::string& what) : std::runtime_error(what) {}
 };
+
+/// The comma-separated items of a list option's value, empty items kept
+/// ("3,,4" gives "3", "", "4"); an empty value has none.
+inline std::vector<std::string> comma_items(const std::string& text) {
+    std::vector<std::string> items;
+    if (text.empty()) return items;
+    for (std::size_t at = 0;;) {
+        const std::size_t comma = text.find(',', at);
+        items.push_back(text.substr(at, comma == std::string::npos ? std::string::npos : comma - at));
+        if (comma == std::string::npos) return items;
+        at = comma + 1;
+    }
+}
 
 /// A validator: the value is a finite number in [lo, hi].
 inline CLI::Validator in_range(double lo, double hi) {

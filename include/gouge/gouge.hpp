@@ -2,8 +2,8 @@
 // gouge: 2D granular mechanics by non-smooth contact dynamics (Moreau–Jean).
 // The umbrella header: everything a downstream program needs (the PNG writer,
 // gouge/io/png_network.hpp, needs cairo and is included on its own; the
-// programs' option parser, io/command_line.hpp, and the checkpoint archive,
-// io/binary_archive.hpp, are the programs' and are included by them).
+// checkpoint archive, io/binary_archive.hpp, is the programs' and is included
+// by them; the programs' command lines are examples/common/cli.hpp, on CLI11).
 #include "gouge/analysis/anisotropy.hpp"
 #include "gouge/analysis/block_average.hpp"
 #include "gouge/analysis/bulk_window.hpp"

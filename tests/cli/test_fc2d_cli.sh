@@ -38,7 +38,7 @@ expect_error "2 x" "'x' is not an integer"
 err=$("$exe" "$work/missing.dat" 2>&1); rc=$?
 [ $rc -eq 2 ] && echo "$err" | grep -q "cannot open" || { echo "FAIL: missing file: $rc '$err'"; fail=1; }
 err=$("$exe" 2>&1); rc=$?
-[ $rc -eq 2 ] && echo "$err" | grep -q "no problem file" || { echo "FAIL: no file: $rc '$err'"; fail=1; }
+[ $rc -eq 2 ] && echo "$err" | grep -q "FILE is required" || { echo "FAIL: no file: $rc '$err'"; fail=1; }
 err=$("$exe" "$data/FrictionContactProblem00031.dat" --solver apgd 2>&1); rc=$?
 [ $rc -eq 2 ] && echo "$err" | grep -q "solver" || { echo "FAIL: bad solver: $rc '$err'"; fail=1; }
 exit $fail
