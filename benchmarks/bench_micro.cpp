@@ -168,11 +168,11 @@ void narrow_wall(benchmark::State& state, A a) {
 /// The exact local solve over the local problems of a sheared cell's contacts at their converged state.
 template <class Law, class Group>
 void local_solves(benchmark::State& state, const Group& g, const std::vector<gouge::BodyMotion>& motion) {
-    std::vector<gouge::LocalProblem<Law::dofs>> problems;
-    for (const auto& r : g.rows) problems.push_back(gouge::detail::local_problem(r, motion[r.i], motion[r.j]));
+    std::vector<std::pair<gouge::LocalProblem<Law::dofs>, typename Law::Parameters>> problems;
+    for (const auto& r : g.rows) problems.emplace_back(gouge::detail::local_problem(r, motion[r.i], motion[r.j]), r.law);
     double sink = 0.0;
     for (auto _ : state) {
-        for (const auto& p : problems) sink += Law::solve(p)[0];
+        for (const auto& [p, k] : problems) sink += Law::solve(p, k)[0];
         benchmark::DoNotOptimize(sink);
     }
     if (!std::isfinite(sink)) state.SkipWithError("a non-finite impulse");

@@ -22,7 +22,7 @@ void add_hand_pair(ContactGroup<L>& g, std::uint32_t i, std::uint32_t j, Vec2 no
         f.feature = static_cast<std::uint32_t>(m.count);
         f.normal = normal;
         f.branch = branch;
-        ContactRow<L::dofs> row;
+        RowOf<L> row;
         row.i = i;
         row.j = j;
         row.nx = normal.x();

@@ -50,12 +50,12 @@ struct BulkWindow {
 
 /// The lever r from the centre of body i (or j) to the contact point, from a
 /// row's cross products: r × n and r × t give r = (r × t) n − (r × n) t.
-template <int D>
-[[nodiscard]] Vec2 lever_i(const ContactRow<D>& r) {
+template <int D, class P>
+[[nodiscard]] Vec2 lever_i(const ContactRow<D, P>& r) {
     return Vec2{r.cross_t_i * r.nx + r.cross_n_i * r.ny, r.cross_t_i * r.ny - r.cross_n_i * r.nx};
 }
-template <int D>
-[[nodiscard]] Vec2 lever_j(const ContactRow<D>& r) {
+template <int D, class P>
+[[nodiscard]] Vec2 lever_j(const ContactRow<D, P>& r) {
     return Vec2{r.cross_t_j * r.nx + r.cross_n_j * r.ny, r.cross_t_j * r.ny - r.cross_n_j * r.nx};
 }
 

@@ -22,10 +22,24 @@ struct Coulomb {
     explicit Coulomb(double mu = 0.4) : mu_s(mu) {
         require(mu >= 0.0 && std::isfinite(mu), "Coulomb: the friction coefficient must be >= 0");
     }
-    /// μ_s of every contact of this law.
-    [[nodiscard]] double sliding_coefficient() const { return mu_s; }
-    /// No rolling resistance.
-    [[nodiscard]] double roll_limit(double /*rolling_arm*/) const { return 0.0; }
+    /// What each contact of this law carries.
+    struct Parameters {
+        double mu = 0.0;  ///< μ_s
+    };
+    /// Every contact's: μ_s.
+    [[nodiscard]] Parameters parameters(const ContactGeometry& /*g*/, double /*h*/) const { return {mu_s}; }
+
+    /// The solver's entry: the exact local solve with a contact's parameters.
+    [[nodiscard, gnu::always_inline]] static LocalVector<2> solve(LocalProblem<2> p, const Parameters& k) {
+        p.mu = k.mu;
+        return solve(p);
+    }
+    /// The natural-map residual with a contact's parameters.
+    [[nodiscard]] static double natural_map_residual(LocalProblem<2> p, const Parameters& k, const LocalVector<2>& R,
+                                                     double rho) {
+        p.mu = k.mu;
+        return natural_map_residual(p, R, rho);
+    }
 
     /// The law's cases in their order of trial.
     static constexpr std::array<LocalCase, 4> cases{{
@@ -35,8 +49,9 @@ struct Coulomb {
         {false, Mode::negative, Mode::stick},
     }};
 
-    /// Exact solution of the 2×2 local problem (closed forms of each case).
-    [[nodiscard]] static LocalVector<2> solve(const LocalProblem<2>& p) {
+    /// Exact solution of the 2×2 local problem with μ = p.mu (closed forms of each case).
+    // always inlined into the NLGS sweep (GCC 12 otherwise calls it: 15 % of a step)
+    [[nodiscard, gnu::always_inline]] static LocalVector<2> solve(const LocalProblem<2>& p) {
         const double bn = p.b[0], bt = p.b[1];
         if (bn >= 0.0) {  // open
             return {0.0, 0.0};

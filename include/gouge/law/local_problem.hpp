@@ -34,6 +34,12 @@ struct LocalProblem {
     double roll_limit = 0.0;  ///< μ_r |ℓ| (D = 3 only): |m| ≤ roll_limit · r_n
 };
 
+/// What a law may read of a contact's geometry when its row is built.
+struct ContactGeometry {
+    double gap = 0.0;          ///< the gap at the predicted configuration (< 0: overlap)
+    double rolling_arm = 0.0;  ///< |ℓ|, the lever of rolling resistance
+};
+
 /// The state a tangential (or rolling) unknown is in for one case.
 enum class Mode : std::uint8_t {
     stick,     ///< relative velocity zero, impulse inside its bound

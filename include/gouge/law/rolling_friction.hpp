@@ -27,10 +27,27 @@ struct RollingFriction {
         require(sliding >= 0.0 && std::isfinite(sliding), "RollingFriction: mu_s must be >= 0");
         require(rolling >= 0.0 && std::isfinite(rolling), "RollingFriction: mu_r must be >= 0");
     }
-    /// μ_s of every contact of this law.
-    [[nodiscard]] double sliding_coefficient() const { return mu_s; }
-    /// The torque limit per unit normal impulse, μ_r |ℓ|.
-    [[nodiscard]] double roll_limit(double rolling_arm) const { return mu_r * rolling_arm; }
+    /// What each contact of this law carries.
+    struct Parameters {
+        double mu = 0.0;          ///< μ_s
+        double roll_limit = 0.0;  ///< the torque limit per unit normal impulse, μ_r |ℓ|
+    };
+    /// A contact's, from its rolling arm |ℓ|.
+    [[nodiscard]] Parameters parameters(const ContactGeometry& g, double /*h*/) const { return {mu_s, mu_r * g.rolling_arm}; }
+
+    /// The solver's entry: the exact local solve with a contact's parameters.
+    [[nodiscard, gnu::always_inline]] static LocalVector<3> solve(LocalProblem<3> p, const Parameters& k) {
+        p.mu = k.mu;
+        p.roll_limit = k.roll_limit;
+        return solve(p);
+    }
+    /// The natural-map residual with a contact's parameters.
+    [[nodiscard]] static double natural_map_residual(LocalProblem<3> p, const Parameters& k, const LocalVector<3>& R,
+                                                     double rho) {
+        p.mu = k.mu;
+        p.roll_limit = k.roll_limit;
+        return natural_map_residual(p, R, rho);
+    }
 
     /// The law's cases in their order of trial.
     static constexpr std::array<LocalCase, 10> cases{{
@@ -49,7 +66,7 @@ struct RollingFriction {
     /// Exact solution of the 3×3 local problem. The two commonest cases, open
     /// and (stick, lock), have closed forms (the latter by the adjugate of W);
     /// the others go through solve_by_fixed_cases.
-    [[nodiscard]] static LocalVector<3> solve(const LocalProblem<3>& p) {
+    [[nodiscard, gnu::always_inline]] static LocalVector<3> solve(const LocalProblem<3>& p) {
         if (p.b[0] >= 0.0) {  // open: the common case of a separating contact, no solve
             return {0.0, 0.0, 0.0};
         }

@@ -22,10 +22,17 @@ struct RoughWall {
     static constexpr int dofs = 3;                       ///< (r_n, r_t, m)
     static constexpr double fallback_coefficient = 1e3;  ///< μ_s = μ_r when neither case holds
 
-    /// Unbounded sliding friction.
-    [[nodiscard]] double sliding_coefficient() const { return std::numeric_limits<double>::infinity(); }
-    /// Unbounded rolling friction.
-    [[nodiscard]] double roll_limit(double /*rolling_arm*/) const { return std::numeric_limits<double>::infinity(); }
+    /// Nothing: the coefficients are unbounded at every contact.
+    struct Parameters {};
+    [[nodiscard]] Parameters parameters(const ContactGeometry& /*g*/, double /*h*/) const { return {}; }
+
+    /// The solver's entry (no parameters).
+    [[nodiscard]] static LocalVector<3> solve(const LocalProblem<3>& p, const Parameters&) { return solve(p); }
+    /// The natural-map residual (no parameters).
+    [[nodiscard]] static double natural_map_residual(const LocalProblem<3>& p, const Parameters&, const LocalVector<3>& R,
+                                                     double rho) {
+        return natural_map_residual(p, R, rho);
+    }
 
     /// Exact local solution.
     [[nodiscard]] static LocalVector<3> solve(const LocalProblem<3>& p) {

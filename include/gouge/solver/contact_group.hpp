@@ -20,16 +20,17 @@
 
 namespace gouge {
 
-/// The NLGS's per-contact working set for a law with D unknowns.
-template <int D>
+/// The NLGS's per-contact working set for a law with D unknowns whose
+/// contacts carry the parameter block P (the law's Parameters: its
+/// coefficients at this contact, e.g. μ_s, or μ_s and μ_r |ℓ|).
+template <int D, class P>
 struct ContactRow {
     std::uint32_t i = 0, j = 0;   ///< bodies
     double nx = 0.0, ny = 1.0;    ///< normal (tangent t = (−n_y, n_x))
     double cross_n_i = 0.0, cross_t_i = 0.0;  ///< r_i × n, r_i × t
     double cross_n_j = 0.0, cross_t_j = 0.0;  ///< r_j × n, r_j × t
     double bias = 0.0;            ///< gap term added to u_n: max(g, 0)/h (or g/h)
-    double mu = 0.0;              ///< μ_s
-    double roll_limit = 0.0;      ///< μ_r |ℓ| (D = 3)
+    P law{};                      ///< the law's parameters at this contact
     LocalMatrix<D> W{};           ///< Delassus block
     LocalVector<D> R{};           ///< impulses (r_n, r_t[, m])
 };
@@ -40,12 +41,16 @@ struct ContactRow {
            static_cast<std::uint64_t>(feature & 0xffffu);
 }
 
+/// The row type of the contacts of law L.
+template <ContactLaw L>
+using RowOf = ContactRow<L::dofs, typename L::Parameters>;
+
 /// Contacts governed by the law L.
 template <ContactLaw L>
 struct ContactGroup {
     using law_type = L;                      ///< the contact law
     static constexpr int dofs = L::dofs;     ///< unknowns per contact
-    std::vector<ContactRow<L::dofs>> rows;   ///< hot data, in sweep order
+    std::vector<RowOf<L>> rows;              ///< hot data, in sweep order
     std::vector<Vec2> branch;                ///< per row: branch vector ℓ
     std::vector<double> gap;                 ///< per row: gap at the predicted configuration
     std::vector<std::uint64_t> key;          ///< per row: contact identity
@@ -145,7 +150,7 @@ private:
     }
     void add_row(const ContactFrame& f, const L& law, const std::vector<BodyMotion>& motion, double h,
                  double overlap_correction) {
-        ContactRow<L::dofs> r;
+        RowOf<L> r;
         r.i = f.i;
         r.j = f.j;
         r.nx = f.normal.x();
@@ -156,8 +161,7 @@ private:
         r.cross_n_j = cross(f.lever_j, f.normal);
         r.cross_t_j = cross(f.lever_j, t);
         r.bias = (f.gap >= 0.0 ? f.gap : overlap_correction * f.gap) / h;
-        r.mu = law.sliding_coefficient();
-        r.roll_limit = law.roll_limit(f.rolling_arm);
+        r.law = law.parameters(ContactGeometry{f.gap, f.rolling_arm}, h);
         const BodyMotion& a = motion[f.i];
         const BodyMotion& b = motion[f.j];
         // W = G_i M_i⁻¹ G_iᵀ + G_j M_j⁻¹ G_jᵀ, rows of G: (n, r×n), (t, r×t), (0, 0, 1)

@@ -62,7 +62,7 @@ Fc2dProblem fc2d_problem_of(const ContactGroup<L>& pairs, std::span<const BodyMo
         const auto U = detail::current_local_velocity(r, free[r.i], free[r.j]);
         p.q[2 * a] = U[0];
         p.q[2 * a + 1] = U[1];
-        p.mu[a] = r.mu;
+        p.mu[a] = r.law.mu;
         for (std::uint32_t b : {r.i, r.j}) {
             const BodyMotion& m = motion[b];
             if (m.inv_mass_x == 0.0 && m.inv_mass_y == 0.0 && m.inv_inertia == 0.0) continue;  // a fixed body couples nothing

@@ -27,8 +27,8 @@ struct ImageContacts {
 
 /// Adds the height's inverse mass to the Delassus block of an image row:
 /// W += M_h⁻¹ G_j^trans G_j^transᵀ.
-template <int D>
-void add_height_mass(ContactRow<D>& r, const BodyMotion& height) {
+template <int D, class P>
+void add_height_mass(ContactRow<D, P>& r, const BodyMotion& height) {
     const double gx[3] = {r.nx, -r.ny, 0.0}, gy[3] = {r.ny, r.nx, 0.0};
     for (int p = 0; p < D; ++p)
         for (int q = 0; q < D; ++q) r.W[p * D + q] += height.inv_mass_x * gx[p] * gx[q] + height.inv_mass_y * gy[p] * gy[q];
@@ -43,8 +43,8 @@ inline BodyMotion image_of(const BodyMotion& b, const BodyMotion& height) {
     return m;
 }
 // Pushes the impulse change dR of row r into i, j and the height.
-template <int D>
-inline void apply_image_impulse(const ContactRow<D>& r, const std::type_identity_t<LocalVector<D>>& dR, BodyMotion& a, BodyMotion& b,
+template <int D, class P>
+inline void apply_image_impulse(const ContactRow<D, P>& r, const std::type_identity_t<LocalVector<D>>& dR, BodyMotion& a, BodyMotion& b,
                                 BodyMotion& height) {
     apply_impulse(r, dR, a, b);
     height.vx -= height.inv_mass_x * (r.nx * dR[0] - r.ny * dR[1]);
@@ -74,7 +74,7 @@ void add_natural_map_terms(std::span<const BodyMotion> motion, const ImageContac
                            double& norm2) {
     for (const auto& r : g.group.rows) {
         const auto p = detail::local_problem(r, motion[r.i], detail::image_of(motion[r.j], motion[g.height]));
-        err2 += L::natural_map_residual(p, r.R, 1.0 / r.W[0]);
+        err2 += L::natural_map_residual(p, r.law, r.R, 1.0 / r.W[0]);
         for (double x : r.R) norm2 += x * x;
     }
 }

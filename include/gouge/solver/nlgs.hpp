@@ -47,8 +47,8 @@ struct NormSums {
 };
 
 /// Local velocity (ũ_n, u_t[, w]) of row r from the current body velocities.
-template <int D>
-inline LocalVector<D> current_local_velocity(const ContactRow<D>& r, const BodyMotion& a, const BodyMotion& b) {
+template <int D, class P>
+inline LocalVector<D> current_local_velocity(const ContactRow<D, P>& r, const BodyMotion& a, const BodyMotion& b) {
     const double dvx = a.vx - b.vx, dvy = a.vy - b.vy;
     LocalVector<D> U;
     U[0] = r.nx * dvx + r.ny * dvy + r.cross_n_i * a.w - r.cross_n_j * b.w + r.bias;
@@ -58,8 +58,8 @@ inline LocalVector<D> current_local_velocity(const ContactRow<D>& r, const BodyM
 }
 
 /// Adds the local impulse dR of row r to its bodies' velocities.
-template <int D>
-inline void apply_impulse(const ContactRow<D>& r, const std::type_identity_t<LocalVector<D>>& dR, BodyMotion& a, BodyMotion& b) {
+template <int D, class P>
+inline void apply_impulse(const ContactRow<D, P>& r, const std::type_identity_t<LocalVector<D>>& dR, BodyMotion& a, BodyMotion& b) {
     const double px = r.nx * dR[0] - r.ny * dR[1];
     const double py = r.ny * dR[0] + r.nx * dR[1];
     double ti = r.cross_n_i * dR[0] + r.cross_t_i * dR[1];
@@ -76,13 +76,12 @@ inline void apply_impulse(const ContactRow<D>& r, const std::type_identity_t<Loc
     b.w -= b.inv_inertia * tj;
 }
 
-/// The local problem of row r at the current velocities.
-template <int D>
-inline LocalProblem<D> local_problem(const ContactRow<D>& r, const BodyMotion& a, const BodyMotion& b) {
+/// The local problem U = b + W R of row r at the current velocities (its
+/// law's parameters are the row's own, r.law).
+template <int D, class P>
+inline LocalProblem<D> local_problem(const ContactRow<D, P>& r, const BodyMotion& a, const BodyMotion& b) {
     LocalProblem<D> p;
     p.W = r.W;
-    p.mu = r.mu;
-    p.roll_limit = r.roll_limit;
     const LocalVector<D> U = current_local_velocity(r, a, b);
     for (int q = 0; q < D; ++q) {
         double s = U[q];
@@ -96,11 +95,11 @@ inline LocalProblem<D> local_problem(const ContactRow<D>& r, const BodyMotion& a
 /// (b as row r sees it), its share of the norms; stores the new impulse in r
 /// and returns its change.
 template <ContactLaw L>
-[[gnu::always_inline]] inline LocalVector<L::dofs> local_update(ContactRow<L::dofs>& r, const BodyMotion& a,
+[[gnu::always_inline]] inline LocalVector<L::dofs> local_update(RowOf<L>& r, const BodyMotion& a,
                                                                 const BodyMotion& b, NormSums& sums) {
     constexpr int D = L::dofs;
     const LocalProblem<D> p = local_problem(r, a, b);
-    const LocalVector<D> R = L::solve(p);
+    const LocalVector<D> R = L::solve(p, r.law);
     LocalVector<D> dR;
     double dU2 = 0.0, WR2 = 0.0;
     for (int q = 0; q < D; ++q) dR[q] = R[q] - r.R[q];
@@ -123,7 +122,7 @@ template <ContactLaw L>
 /// The exact local solve of one contact at the current velocities, its
 /// impulse change pushed into the two bodies, and its share of the norms.
 template <ContactLaw L>
-[[gnu::always_inline]] inline void update_contact(ContactRow<L::dofs>& r, std::span<BodyMotion> motion, NormSums& sums) {
+[[gnu::always_inline]] inline void update_contact(RowOf<L>& r, std::span<BodyMotion> motion, NormSums& sums) {
     BodyMotion& a = motion[r.i];
     BodyMotion& b = motion[r.j];
     const LocalVector<L::dofs> dR = local_update<L>(r, a, b, sums);
@@ -132,7 +131,7 @@ template <ContactLaw L>
 
 /// One Gauss–Seidel sweep over contact rows of law L, forward or backward.
 template <ContactLaw L>
-inline void sweep_rows(std::vector<ContactRow<L::dofs>>& rows, std::span<BodyMotion> motion, bool forward,
+inline void sweep_rows(std::vector<RowOf<L>>& rows, std::span<BodyMotion> motion, bool forward,
                        NormSums& sums) {
     const std::size_t n = rows.size();
     for (std::size_t k = 0; k < n; ++k) update_contact<L>(rows[forward ? k : n - 1 - k], motion, sums);
@@ -206,7 +205,7 @@ template <ContactLaw L>
 void add_natural_map_terms(std::span<const BodyMotion> motion, const ContactGroup<L>& g, double& err2, double& norm2) {
     for (const auto& r : g.rows) {
         const auto p = local_problem(r, motion[r.i], motion[r.j]);
-        err2 += L::natural_map_residual(p, r.R, 1.0 / r.W[0]);
+        err2 += L::natural_map_residual(p, r.law, r.R, 1.0 / r.W[0]);
         for (double x : r.R) norm2 += x * x;
     }
 }

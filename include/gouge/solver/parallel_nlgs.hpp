@@ -125,7 +125,7 @@ NlgsResult strip_nlgs(const StripSchedule& sched, int threads, std::span<BodyMot
     std::array<std::size_t, StripSchedule::phases + 1> first{};
     for (int p = 0; p < StripSchedule::phases; ++p) first[p + 1] = first[p] + sched.block_count(p);
     const std::size_t serial_block = first[StripSchedule::phases];
-    std::tuple<std::vector<std::vector<ContactRow<L::dofs>>>...> block_rows;  // [group][flat block]
+    std::tuple<std::vector<std::vector<RowOf<L>>>...> block_rows;  // [group][flat block]
     auto build = [&](auto& g, auto index) {
         constexpr std::size_t I = decltype(index)::value;
         auto& br = std::get<I>(block_rows);
