@@ -13,6 +13,7 @@
 #include <charconv>
 #include <iostream>
 #include <map>
+#include <optional>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -33,6 +34,11 @@ using namespace gouge_shear;
 std::atomic<bool> stop_requested{false};
 extern "C" void on_signal(int) { stop_requested = true; }
 
+/// The effective options: `gouge-shear --config DIR/config.toml --out NEW` repeats the run.
+void write_config(const std::filesystem::path& dir, const Options& o) {
+    gouge::write_file_atomically(dir / "config.toml", o.config_toml);
+}
+
 template <class S, class Law>
 int run(const Options& o, Law law) {
     namespace fs = std::filesystem;
@@ -44,10 +50,15 @@ int run(const Options& o, Law law) {
                    dir.string());
         return 2;
     }
-    fs::create_directories(dir);
-    // the effective options: `gouge-shear --config DIR/config.toml --out NEW` repeats this run
-    gouge::write_file_atomically(dir / "config.toml", o.config_toml);
-    gouge::ShearCell<S, Law> cell(o.cell, law);
+    // every check of the input comes before anything is written
+    std::optional<gouge::ShearCell<S, Law>> made;
+    try {
+        made.emplace(o.cell, law);
+    } catch (const gouge::Error& e) {  // settings that cannot make a cell
+        fmt::print(stderr, "gouge-shear: error: {}\n", e.what());
+        return 2;
+    }
+    gouge::ShearCell<S, Law>& cell = *made;
     const auto& s = cell.settings();
     {  // the bulk window must fit in the dense cell: checked before any work, with a dense solid fraction
         const double dense_height = cell.solid_fraction() * cell.thickness() / 0.86;
@@ -85,7 +96,10 @@ int run(const Options& o, Law law) {
             return 2;
         }
         fmt::print("resumed from {} at step {} (strain {:.4f})\n", checkpoint.string(), st.step, cell.strain());
+        write_config(dir, o);
     } else {
+        fs::create_directories(dir);
+        write_config(dir, o);
         st.compaction_steps = cell.compact([&](int k, double H) {
             if (!o.quiet) fmt::print("  compacting: step {:6d}  thickness {:.3f}  nu {:.4f}\n", k, H, cell.solid_fraction());
             std::fflush(stdout);

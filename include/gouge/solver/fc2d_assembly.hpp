@@ -13,12 +13,14 @@
 // fc2d's scope) keep their impulses: they are part of q. So u = W R + q
 // holds exactly at gouge's impulses R, and the natural-map error of R in this
 // problem is the error of gouge's pair solution.
+#include <type_traits>
 #include <span>
 #include <vector>
 
 #include <Eigen/Sparse>
 
 #include "gouge/core/error.hpp"
+#include "gouge/law/coulomb.hpp"
 #include "gouge/solver/fc2d_problem.hpp"
 #include "gouge/solver/contact_group.hpp"
 #include "gouge/solver/nlgs.hpp"
@@ -29,7 +31,8 @@ namespace gouge {
 /// velocities `motion` that include their impulses.
 template <ContactLaw L>
 Fc2dProblem fc2d_problem_of(const ContactGroup<L>& pairs, std::span<const BodyMotion> motion) {
-    static_assert(L::dofs == 2, "fc2d_problem_of: fc2d problems have two unknowns per contact (no rolling)");
+    static_assert(std::is_same_v<L, Coulomb>,
+                  "fc2d_problem_of: an fc2d problem holds Coulomb's contacts (two unknowns and mu, nothing else)");
     const int nc = static_cast<int>(pairs.size());
     Fc2dProblem p;
     p.contacts = nc;

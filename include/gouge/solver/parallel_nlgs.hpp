@@ -99,12 +99,15 @@ NlgsResult strip_nlgs(const StripSchedule& sched, int threads, std::span<BodyMot
     const std::size_t wall_start = strip_start[static_cast<std::size_t>(strips)];
     const std::size_t walls = motion.size() - N;
     for (std::size_t b = N; b < motion.size(); ++b) slot[b] = static_cast<std::uint32_t>(wall_start + (b - N));
-    // block k's private copy of fixed wall b: wall_start + k·W + (b − N) (k = 0: the shared slot)
+    // block k's private copy of fixed wall b: wall_start + k·(W + padding) + (b − N) (k = 0: the shared
+    // slot), the copies padded apart so that no two blocks write one cache line
+    const std::size_t copy_stride = walls + detail::strip_padding;
     auto slot_of = [&](std::uint32_t b, std::size_t copy) {
-        return (b >= N && sched.fixed[b]) ? static_cast<std::uint32_t>(wall_start + copy * walls + (b - N)) : slot[b];
+        return (b >= N && sched.fixed[b]) ? static_cast<std::uint32_t>(wall_start + copy * copy_stride + (b - N))
+                                          : slot[b];
     };
     const std::size_t copies = std::max<std::size_t>(half, 1);
-    std::vector<BodyMotion> local(wall_start + copies * walls);
+    std::vector<BodyMotion> local(wall_start + copies * copy_stride);
     for (std::size_t b = 0; b < motion.size(); ++b)
         for (std::size_t k = 0; k < copies; ++k) local[slot_of(static_cast<std::uint32_t>(b), k)] = motion[b];
     const std::span<BodyMotion> lm(local);
@@ -155,10 +158,10 @@ NlgsResult strip_nlgs(const StripSchedule& sched, int threads, std::span<BodyMot
             detail::reverse_each(one, groups...);
         out[blk] = mine;
     };
-    auto one_thread = [&](int t) {
+    auto one_thread = [&](int t, int team) {  // team: the threads OpenMP gave (at most T)
         NlgsResult mine;
         auto sweep_phase = [&](int p, bool forward, std::vector<detail::NormSums>& out) {
-            const auto [from, to] = detail::block_share(sched.block_count(p), t, T);
+            const auto [from, to] = detail::block_share(sched.block_count(p), t, team);
             if (forward)
                 for (std::size_t k = from; k < to; ++k) sweep_block(first[p] + k, true, out);
             else
@@ -208,12 +211,12 @@ NlgsResult strip_nlgs(const StripSchedule& sched, int threads, std::span<BodyMot
 #ifdef _OPENMP
     if (T > 1) {
 #pragma omp parallel num_threads(T)
-        one_thread(omp_get_thread_num());
+        one_thread(omp_get_thread_num(), omp_get_num_threads());  // fewer if OpenMP gives fewer: still every block
     } else {
-        one_thread(0);
+        one_thread(0, 1);
     }
 #else
-    one_thread(0);
+    one_thread(0, 1);
 #endif
 
     // scatter back: impulses to the groups' rows, velocities to the bodies
