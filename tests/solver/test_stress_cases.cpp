@@ -275,6 +275,7 @@ TEST_CASE("Strip NLGS: the blocks partition the contacts; 1 and 2 threads give t
     INFO("iterations per step: 1 thread " << i1 << ", 2 threads " << i2 << "; worst error " << e1 << ", " << e2);
     CHECK(h1 == h2);  // the schedule is the scene's: the thread count changes nothing
     CHECK(i1 == i2);
+    CHECK(c1 == c2);
     CHECK(e1 == e2);
     // from the same state, the strips keep Gauss-Seidel's convergence against one sweep in contact order
     auto iterations_to_tolerance = [&](bool on_strips) {

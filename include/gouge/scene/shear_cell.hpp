@@ -258,8 +258,6 @@ public:
     [[nodiscard]] const System<S>& system() const { return sys_; }
     /// The shear stepper (after start_shear).
     [[nodiscard]] const Stepper& stepper() const { return *stepper_; }
-    /// The time since the shear started.
-    [[nodiscard]] double time() const { return time_; }
     /// The settings.
     [[nodiscard]] const ShearCellSettings& settings() const { return s_; }
 
