@@ -36,6 +36,7 @@
 #include "gouge/io/atomic_file.hpp"
 #include "common/cli.hpp"
 #include "gouge/io/csv_writer.hpp"
+#include "gouge/solver/step_settings.hpp"
 #include "gouge/version.hpp"
 
 namespace fs = std::filesystem;
@@ -57,7 +58,7 @@ struct Options {
     std::string out = "reproduce-out";
     std::string shear_exe;
     std::string shear_args;
-    double overlap_correction = 0.05;
+    double overlap_correction = gouge::default_overlap_correction;
     std::string cell = "walls";
     bool list = false, collect_only = false, quiet = false, resume = false;
 };

@@ -41,11 +41,11 @@ if(TARGET gouge-shear)
   # the trajectory is the scene's, whatever the thread count: 1 and 2 threads must both give the recorded hash
   add_test(NAME determinism.state_hash_2_threads COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gouge-shear>
            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/determinism-2 -DREFERENCE_BUILD=${reference_build} -DTHREADS=2
-           -DRECORDED=b9e344cc0a9d6238 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.cmake)
+           -DRECORDED=f8735fe71df828b0 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.cmake)
   set_tests_properties(determinism.state_hash_2_threads PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=passive")
   add_test(NAME determinism.state_hash COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gouge-shear>
            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/determinism -DREFERENCE_BUILD=${reference_build} -DTHREADS=1
-           -DRECORDED=b9e344cc0a9d6238 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.cmake)
+           -DRECORDED=f8735fe71df828b0 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.cmake)
   add_test(NAME physics.bands COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/physics_bands.sh $<TARGET_FILE:gouge-shear>
            ${CMAKE_CURRENT_SOURCE_DIR}/data/physics_bands.json ${CMAKE_CURRENT_BINARY_DIR}/physics-bands)
   add_test(NAME cli.small_run_lees_edwards COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gouge-shear>

@@ -21,7 +21,6 @@ struct Options {
     int threads = 1;
     std::string shape = "disk";
     std::string cell_kind = "walls";
-    bool restore_penetration = false;  // --restore-penetration: overlap correction 1
     int sides = 6;
     long vtk_every = 0;
     std::vector<long> fc2d_at;  // shear steps whose pair problem is written in Siconos's fc2d format
@@ -109,8 +108,7 @@ inline void declare_options(CLI::App& app, Options& o) {
     number(app, "pdf-alpha-to", o.pdf.alpha_to, "force PDF: power-law fit range end", 1e-6, 1.0);
     number(app, "pdf-beta-from", o.pdf.beta_from, "force PDF: exponential fit range start", 0.0, 100.0);
     number(app, "pdf-beta-to", o.pdf.beta_to, "force PDF: exponential fit range end", 0.0, 100.0);
-    app.add_flag("--restore-penetration", o.restore_penetration, "gap term g/h: overlaps are pushed apart (--overlap-correction 1)");
-    number(app, "overlap-correction", c.overlap_correction, "beta in [0, 1]: overlaps enter the gap term as beta g/h (0: left alone; 1: --restore-penetration)", 0.0, 1.0);
+    number(app, "overlap-correction", c.overlap_correction, "beta in [0, 1]: overlaps enter the gap term as beta g/h (0: left alone; 1: g/h, removed in one step)", 0.0, 1.0);
     app.add_flag("--quiet", o.quiet, "no progress lines");
 }
 
@@ -121,11 +119,6 @@ inline void finish_options(CLI::App& app, Options& o) {
     auto& c = o.cell;
     c.threads = o.threads;
     c.lees_edwards = o.cell_kind == "lees-edwards";
-    if (o.restore_penetration) {
-        if (app.count("--overlap-correction") > 0 && c.overlap_correction != 1.0)
-            throw UsageError("--restore-penetration is --overlap-correction 1; give one of them");
-        c.overlap_correction = 1.0;
-    }
     if (c.d_min > c.d_max) throw UsageError("--dmin (" + fmt::format("{}", c.d_min) +
                                                    ") must not exceed --dmax (" + fmt::format("{}", c.d_max) + ")");
     if (o.out.empty()) throw UsageError("--out: the output directory must not be empty");
@@ -153,7 +146,6 @@ inline void finish_options(CLI::App& app, Options& o) {
     c.validate();
     // config.toml holds what this run used, and nothing that a rerun from it would refuse
     if (o.shape != "polygon") app.get_option("--sides")->configurable(false);
-    if (o.restore_penetration) app.get_option("--overlap-correction")->configurable(false);
     o.config_toml = gouge_cli::config_text(app);
 }
 

@@ -185,7 +185,6 @@ nlohmann::json summary_json(RunRecord& r, const Cell& cell) {
     j["thickness"] = cell.thickness();
     j["dt"] = dt;
     j["theta"] = s.theta;
-    j["restore_penetration"] = s.overlap_correction == 1.0;
     j["overlap_correction"] = s.overlap_correction;
     j["shear_rate"] = cell.shear_rate();
     j["target_inertial_number"] = s.inertial_number;

@@ -48,5 +48,6 @@
 #include "gouge/solver/moreau_jean.hpp"
 #include "gouge/solver/nlgs.hpp"
 #include "gouge/solver/step_report.hpp"
+#include "gouge/solver/step_settings.hpp"
 #include "gouge/solver/system.hpp"
 #include "gouge/version.hpp"

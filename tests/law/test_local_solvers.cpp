@@ -84,8 +84,10 @@ bool satisfies_law(const LocalProblem<D>& p, const Eigen::Matrix<double, D, 1>& 
     return true;
 }
 
+// skew > 0 adds skew (A − Aᵀ) with A's entries in [−1, 1]: a block that is not
+// symmetric, as the stand-alone problems of solver/fc2d_solvers.hpp have.
 template <int D>
-LocalProblem<D> random_problem(std::mt19937_64& rng, bool from_geometry) {
+LocalProblem<D> random_problem(std::mt19937_64& rng, bool from_geometry, double skew = 0.0) {
     std::uniform_real_distribution<double> u(-1.0, 1.0), pos(0.05, 2.0);
     LocalProblem<D> p;
     Eigen::Matrix<double, D, D> W;
@@ -114,6 +116,14 @@ LocalProblem<D> random_problem(std::mt19937_64& rng, bool from_geometry) {
     }
     for (int r = 0; r < D; ++r)
         for (int c = 0; c < D; ++c) p.W[r * D + c] = 0.5 * (W(r, c) + W(c, r));
+    if (skew > 0.0) {
+        for (int r = 0; r < D; ++r)
+            for (int c = r + 1; c < D; ++c) {
+                const double a = skew * u(rng);
+                p.W[r * D + c] += a;
+                p.W[c * D + r] -= a;
+            }
+    }
     for (int r = 0; r < D; ++r) p.b[r] = u(rng);
     p.mu = 1.5 * std::abs(u(rng));
     p.roll_limit = std::abs(u(rng));
@@ -134,12 +144,12 @@ std::vector<Candidate<D>> admissible(const LocalProblem<D>& p, const std::array<
 }
 
 template <class Law>
-void check_law(int trials, std::uint64_t seed) {
+void check_law(int trials, std::uint64_t seed, double skew = 0.0) {
     constexpr int D = Law::dofs;
     std::mt19937_64 rng(seed);
     int unique = 0, several = 0, none = 0;
     for (int k = 0; k < trials; ++k) {
-        const auto p = random_problem<D>(rng, k % 2 == 0);
+        const auto p = random_problem<D>(rng, k % 2 == 0, skew);
         const auto Rg = Law::solve(p);
         const auto Ug = local_velocity(p, Rg);
         const Eigen::Matrix<double, D, 1> R = Eigen::Map<const Eigen::Matrix<double, D, 1>>(Rg.data());
@@ -168,6 +178,11 @@ void check_law(int trials, std::uint64_t seed) {
 
 TEST_CASE("Coulomb local solve is exact and equals the brute-force enumeration", "[law]") {
     check_law<Coulomb>(5000, 11);
+}
+
+TEST_CASE("Coulomb local solve of a non-symmetric block equals the brute-force enumeration", "[law]") {
+    // W_nt ≠ W_tn, as in Siconos's slider-crank problems (solved by solver/fc2d_solvers.hpp)
+    check_law<Coulomb>(5000, 21, 0.5);
 }
 
 TEST_CASE("Rolling friction local solve is exact and equals the brute-force enumeration", "[law]") {

@@ -3,6 +3,8 @@
 // conserved, and a sheared cell holds sigma_yy at sigma_n with a linear mean
 // velocity profile.
 #include <catch2/catch.hpp>
+
+#include <numeric>
 #include <limits>
 #include <random>
 
@@ -158,7 +160,7 @@ TEST_CASE("Lees-Edwards cell: sigma_yy held at sigma_n, sigma_xy = the traction 
     REQUIRE(cell.compacted());
     cell.start_shear();
     HeightProfiles profiles(6);  // classes of about 2.5 d
-    std::vector<double> g, syy, sxy, traction;
+    std::vector<double> g, syy, sxy, traction, nu;
     while (cell.strain() < s.strain) {
         const auto c = cell.step();
         if (c.strain < 0.2) continue;
@@ -167,6 +169,7 @@ TEST_CASE("Lees-Edwards cell: sigma_yy held at sigma_n, sigma_xy = the traction 
         syy.push_back(m.stress.yy);
         sxy.push_back(m.stress.xy);
         traction.push_back(m.wall_sxy);
+        nu.push_back(m.solid_fraction);
         profiles.add(cell.system(), 0.0, cell.thickness(), cell.width(), cell.shear_rate() * cell.thickness(),
                      cell.shear_rate(), true);
     }
@@ -197,5 +200,9 @@ TEST_CASE("Lees-Edwards cell: sigma_yy held at sigma_n, sigma_xy = the traction 
     INFO("slope " << slope << " R2 " << 1.0 - ss_res / ss_tot);
     CHECK(1.0 - ss_res / ss_tot >= 0.97);
     CHECK(slope == Approx(1.0).epsilon(0.15));
-    CHECK(syy2 / n == Approx(cell.solid_fraction()).epsilon(0.01));  // the images' parts fill the end classes
+    // the images' parts fill the end classes: the classes' mean ν is the cell's (equal widths).
+    // A class's ν is Σ_t area / Σ_t class area, and the height varies, so the cell's
+    // counterpart is the harmonic mean of its ν(t) = A / (L H(t)).
+    const double inverse_sum = std::accumulate(nu.begin(), nu.end(), 0.0, [](double a, double x) { return a + 1.0 / x; });
+    CHECK(syy2 / n == Approx(static_cast<double>(nu.size()) / inverse_sum).epsilon(1e-9));
 }

@@ -47,6 +47,18 @@ TEST_CASE("Shuffled contact rows give the same analysis: the analysis reads mani
     for (const auto& m : pairs.manifolds) side_side += m.count == 2;
     REQUIRE(side_side > 10);
     REQUIRE(pairs.manifold.size() == pairs.size());
+    // the Delassus blocks are exactly symmetric (a local solve may read either triangle)
+    auto asymmetric_blocks = [](const auto& g) {
+        std::size_t n = 0;
+        for (const auto& r : g.rows) {
+            constexpr int D = std::tuple_size_v<decltype(r.R)>;
+            for (int p = 0; p < D; ++p)
+                for (int q = p + 1; q < D; ++q) n += r.W[p * D + q] != r.W[q * D + p];
+        }
+        return n;
+    };
+    CHECK(asymmetric_blocks(pairs) == 0);
+    CHECK(asymmetric_blocks(walls) == 0);
 
     auto shuffled_pairs = pairs;
     auto shuffled_walls = walls;

@@ -5,6 +5,8 @@
 //   |r_t| ≤ μ r_n, u_t = 0 if |r_t| < μ r_n, r_t = −μ r_n sign(u_t) if u_t ≠ 0.
 // Exact local solve: cases tried in the order open, stick, slide+ (u_t > 0),
 // slide− (u_t < 0); the first admissible wins (see solve_by_fixed_cases).
+// The block W need not be symmetric (the solver's are; the stand-alone
+// problems of solver/fc2d_solvers.hpp, e.g. Siconos's slider-crank, are not).
 #include <cmath>
 
 #include "gouge/core/error.hpp"
@@ -49,28 +51,31 @@ struct Coulomb {
         {false, Mode::negative, Mode::stick},
     }};
 
-    /// Exact solution of the 2×2 local problem with μ = p.mu (closed forms of each case).
+    /// Exact solution of the 2×2 local problem with μ = p.mu (closed forms of
+    /// each case; W row-major, W[1] = W_nt, W[2] = W_tn).
     // always inlined into the NLGS sweep (GCC 12 otherwise calls it: 15 % of a step)
     [[nodiscard, gnu::always_inline]] static LocalVector<2> solve(const LocalProblem<2>& p) {
         const double bn = p.b[0], bt = p.b[1];
         if (bn >= 0.0) {  // open
             return {0.0, 0.0};
         }
-        const double Wnn = p.W[0], Wnt = p.W[1], Wtt = p.W[3], mu = p.mu;
+        const double Wnn = p.W[0], Wnt = p.W[1], Wtn = p.W[2], Wtt = p.W[3], mu = p.mu;
         const double eps_r = local_case_tolerance * (-bn / Wnn);
         const double eps_u = local_case_tolerance * std::max(-bn, std::abs(bt));
-        const double det = Wnn * Wtt - Wnt * Wnt;
-        // stick: W R = −b
-        const double rn = (-bn * Wtt + bt * Wnt) / det;
-        const double rt = (-bt * Wnn + bn * Wnt) / det;
-        if (rn >= -eps_r && std::abs(rt) <= mu * rn + eps_r) {
-            return {rn, rt};
+        const double det = Wnn * Wtt - Wnt * Wtn;
+        // stick: W R = −b (skipped when W is singular to round-off)
+        if (std::abs(det) > local_case_tolerance * Wnn * Wtt) {
+            const double rn = (-bn * Wtt + bt * Wnt) / det;
+            const double rt = (-bt * Wnn + bn * Wtn) / det;
+            if (rn >= -eps_r && std::abs(rt) <= mu * rn + eps_r) {
+                return {rn, rt};
+            }
         }
         // slide+: r_t = −μ r_n, ũ_n = 0
         const double dp = Wnn - mu * Wnt;
         if (dp > 0.0) {
             const double r = -bn / dp;
-            if (bt + (Wnt - mu * Wtt) * r >= -eps_u) {
+            if (bt + (Wtn - mu * Wtt) * r >= -eps_u) {
                 return {r, -mu * r};
             }
         }
@@ -78,7 +83,7 @@ struct Coulomb {
         const double dm = Wnn + mu * Wnt;
         if (dm > 0.0) {
             const double r = -bn / dm;
-            if (bt + (Wnt + mu * Wtt) * r <= eps_u) {
+            if (bt + (Wtn + mu * Wtt) * r <= eps_u) {
                 return {r, mu * r};
             }
         }
@@ -94,9 +99,14 @@ struct Coulomb {
     /// |R − Π_K(R − ρ Ũ)|² with Ũ = (ũ_n + μ|u_t|, u_t) (De Saxcé's modified velocity).
     [[nodiscard]] static double natural_map_residual(const LocalProblem<2>& p, const LocalVector<2>& R,
                                                      double rho) {
-        const auto U = local_velocity(p, R);
-        const std::array<double, 2> y{R[0] - rho * (U[0] + p.mu * std::abs(U[1])), R[1] - rho * U[1]};
-        const auto q = project_on_friction_cone(y, p.mu);
+        return natural_map_residual(R, local_velocity(p, R), p.mu, rho);
+    }
+    /// The same from the local velocity U (for problems assembled globally, as
+    /// Siconos's fc2d_compute_error does with ρ = 1).
+    [[nodiscard]] static double natural_map_residual(const LocalVector<2>& R, const LocalVector<2>& U, double mu,
+                                                     double rho) {
+        const std::array<double, 2> y{R[0] - rho * (U[0] + mu * std::abs(U[1])), R[1] - rho * U[1]};
+        const auto q = project_on_friction_cone(y, mu);
         const double e0 = R[0] - q[0], e1 = R[1] - q[1];
         return e0 * e0 + e1 * e1;
     }

@@ -2,7 +2,8 @@
 // The local problem of one contact (docs/method.md, "Contact laws"): U = b + W R, with
 // R = (r_n, r_t[, m]) the local impulses, U = (ũ_n, u_t[, w]) the local
 // velocities, b the "free" local velocity (all other impulses fixed) and W the
-// contact's symmetric positive definite Delassus block.
+// contact's Delassus block: symmetric positive definite in the multibody
+// solver; the case machinery below does not assume symmetry.
 //
 // The inelastic Signorini–Coulomb law and the rolling friction law
 // (Estrada, Taboada & Radjai 2008) are finite unions of linear cases. Every
@@ -21,14 +22,14 @@ namespace gouge {
 template <int D>
 using LocalVector = std::array<double, D>;
 
-/// Row-major symmetric D×D Delassus block.
+/// Row-major D×D Delassus block.
 template <int D>
 using LocalMatrix = std::array<double, D * D>;
 
 /// One contact's local problem: find R with U = b + W R obeying the law.
 template <int D>
 struct LocalProblem {
-    LocalMatrix<D> W{};   ///< Delassus block (SPD)
+    LocalMatrix<D> W{};   ///< Delassus block, row-major
     LocalVector<D> b{};   ///< free local velocity, gap term included in b[0]
     double mu = 0.0;      ///< sliding friction coefficient μ_s
     double roll_limit = 0.0;  ///< μ_r |ℓ| (D = 3 only): |m| ≤ roll_limit · r_n

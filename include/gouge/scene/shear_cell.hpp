@@ -54,8 +54,8 @@ struct ShearCellSettings {
     double strain_per_step = 2e-4;   ///< Δγ per step (sets h = Δγ / γ̇) when dt is 0
     double dt = 0.0;                 ///< time step; 0: from strain_per_step
     double theta = 0.5;              ///< θ of the Moreau–Jean scheme
-    double overlap_correction = 0.05;  ///< β: overlaps enter the gap term as β g/h (1: g/h, pushed apart in
-                                       ///< one step; 0 lets them drift, 10-25 % of d for triangles and squares at γ = 2)
+    double overlap_correction = default_overlap_correction;  ///< β: overlaps enter the gap term as β g/h (1: g/h,
+                                       ///< pushed apart in one step; 0 lets them drift, 10-25 % of d for triangles and squares at γ = 2)
     double alert = 0.02;             ///< alert distance / d
     double tolerance = 1.666e-4;     ///< NLGS tolerance (quad norm)
     int max_iterations = 2000;       ///< NLGS iteration cap

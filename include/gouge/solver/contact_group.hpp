@@ -167,10 +167,12 @@ private:
         // W = G_i M_i⁻¹ G_iᵀ + G_j M_j⁻¹ G_jᵀ, rows of G: (n, r×n), (t, r×t), (0, 0, 1)
         const double gx[3] = {r.nx, t.x(), 0.0}, gy[3] = {r.ny, t.y(), 0.0};
         const double gi[3] = {r.cross_n_i, r.cross_t_i, 1.0}, gj[3] = {r.cross_n_j, r.cross_t_j, 1.0};
+        // exactly symmetric: the upper triangle, mirrored
         for (int p = 0; p < L::dofs; ++p)
-            for (int q = 0; q < L::dofs; ++q)
-                r.W[p * L::dofs + q] = (a.inv_mass_x + b.inv_mass_x) * gx[p] * gx[q] + (a.inv_mass_y + b.inv_mass_y) * gy[p] * gy[q] +
-                                       a.inv_inertia * gi[p] * gi[q] + b.inv_inertia * gj[p] * gj[q];
+            for (int q = p; q < L::dofs; ++q)
+                r.W[p * L::dofs + q] = r.W[q * L::dofs + p] =
+                    (a.inv_mass_x + b.inv_mass_x) * gx[p] * gx[q] + (a.inv_mass_y + b.inv_mass_y) * gy[p] * gy[q] +
+                    a.inv_inertia * gi[p] * gi[q] + b.inv_inertia * gj[p] * gj[q];
         rows.push_back(r);
         branch.push_back(f.branch);
         gap.push_back(f.gap);

@@ -4,8 +4,8 @@
 //
 // * Fc2dNlgs: nonlinear Gauss–Seidel over the contacts (Jean & Moreau 1992;
 //   the method of moreau_jean.hpp, here on an assembled W), each local 2×2
-//   problem solved exactly by its cases (open, stick, slide±) for a W block
-//   that need not be symmetric.
+//   problem solved exactly by the Coulomb law's solve (law/coulomb.hpp), for
+//   a W block that need not be symmetric.
 // * Fc2dActiveSetNewton: NLGS until the error is below `newton_from`, then a
 //   primal–dual active-set method (Hintermüller, Ito & Kunisch 2002, which is
 //   a semismooth Newton method): the contact statuses are predicted from
@@ -18,7 +18,11 @@
 //
 // The error is the natural-map error of Siconos's fc2d_compute_error:
 //   e = ‖r − Π_K(r − (u_n + μ|u_t|, u_t))‖₂ / ‖q‖  (not divided when ‖q‖ ≤ DBL_EPSILON),
-// and `relative_error` is the same always divided by ‖q‖. The solvers work on
+// built from the Coulomb law's per-contact residual with ρ = 1; it keeps
+// Siconos's normalisation so that its figures compare with Siconos's (the
+// multibody solver's natural_map_error, solver/nlgs.hpp, takes ρ = 1/W_nn and
+// divides by ‖R‖, which makes it a relative impulse error of each step).
+// `relative_error` is the same always divided by ‖q‖. The solvers work on
 // the problem scaled by s = ‖q‖ (r/s, q/s: the cone and the complementarity
 // are homogeneous, so the solution scales exactly) and stop on the relative
 // error, so a problem with ‖q‖ ~ 1e-19 is solved to the same relative
@@ -34,7 +38,7 @@
 #include <string>
 
 #include "gouge/solver/fc2d_problem.hpp"
-#include "gouge/law/cone_projection.hpp"
+#include "gouge/law/coulomb.hpp"
 
 namespace gouge {
 
@@ -62,54 +66,17 @@ namespace fc2d {
 
 using RowMatrix = Eigen::SparseMatrix<double, Eigen::RowMajor>;
 
-/// ‖r − Π_K(r − (u_n + μ|u_t|, u_t))‖₂ over all contacts; u = W r + q is computed into `u`.
+/// ‖r − Π_K(r − (u_n + μ|u_t|, u_t))‖₂ over all contacts, each contact's term
+/// the Coulomb law's natural-map residual with ρ = 1; u = W r + q is computed into `u`.
 inline double natural_map_norm(const Fc2dProblem& p, const Eigen::VectorXd& q, const Eigen::VectorXd& r,
                                Eigen::VectorXd& u) {
     u = p.W * r + q;
     double e = 0.0;
     for (int i = 0; i < p.contacts; ++i) {
-        const double mu = p.mu[i], rn = r[2 * i], rt = r[2 * i + 1];
-        const auto y = project_on_friction_cone({rn - (u[2 * i] + mu * std::abs(u[2 * i + 1])), rt - u[2 * i + 1]}, mu);
-        e += (rn - y[0]) * (rn - y[0]) + (rt - y[1]) * (rt - y[1]);
+        const int n = 2 * i, t = n + 1;
+        e += Coulomb::natural_map_residual(LocalVector<2>{r[n], r[t]}, LocalVector<2>{u[n], u[t]}, p.mu[i], 1.0);
     }
     return std::sqrt(e);
-}
-
-/// Exact solution of one local problem u = A r + b (A need not be symmetric).
-inline void local_coulomb(const double A[4], double bn, double bt, double mu, double& rn, double& rt) {
-    if (bn >= 0.0) {  // open
-        rn = rt = 0.0;
-        return;
-    }
-    const double Ann = A[0], Ant = A[1], Atn = A[2], Att = A[3];
-    const double det = Ann * Att - Ant * Atn;
-    const double eps = 1e-12;
-    if (std::abs(det) > eps * std::abs(Ann * Att)) {  // stick: A r = −b
-        const double sn = (-bn * Att + bt * Ant) / det, st = (-bt * Ann + bn * Atn) / det;
-        if (sn >= 0.0 && std::abs(st) <= mu * sn * (1.0 + eps)) {
-            rn = sn, rt = st;
-            return;
-        }
-    }
-    const double dp = Ann - mu * Ant;  // slide, u_t > 0, r_t = −μ r_n
-    if (dp > 0.0) {
-        const double r = -bn / dp;
-        if ((Atn - mu * Att) * r + bt >= 0.0) {
-            rn = r, rt = -mu * r;
-            return;
-        }
-    }
-    const double dm = Ann + mu * Ant;  // slide, u_t < 0, r_t = +μ r_n
-    if (dm > 0.0) {
-        const double r = -bn / dm;
-        if ((Atn + mu * Att) * r + bt <= 0.0) {
-            rn = r, rt = mu * r;
-            return;
-        }
-    }
-    // no case fits exactly (a degenerate block): the normal-only impulse
-    rn = Ann > 0.0 ? -bn / Ann : 0.0;
-    rt = 0.0;
 }
 
 /// One NLGS sweep over the contacts in order.
@@ -117,7 +84,7 @@ inline void nlgs_sweep(const Fc2dProblem& p, const Eigen::VectorXd& q, Eigen::Ve
     const RowMatrix& W = p.W;
     for (int i = 0; i < p.contacts; ++i) {
         const int n = 2 * i, t = n + 1;
-        double un = q[n], ut = q[t], A[4] = {0, 0, 0, 0};
+        double un = q[n], ut = q[t], A[4] = {0.0, 0.0, 0.0, 0.0};
         for (RowMatrix::InnerIterator it(W, n); it; ++it) {
             un += it.value() * r[it.col()];
             if (it.col() == n) A[0] = it.value();
@@ -128,8 +95,9 @@ inline void nlgs_sweep(const Fc2dProblem& p, const Eigen::VectorXd& q, Eigen::Ve
             if (it.col() == n) A[2] = it.value();
             if (it.col() == t) A[3] = it.value();
         }
-        const double bn = un - A[0] * r[n] - A[1] * r[t], bt = ut - A[2] * r[n] - A[3] * r[t];
-        local_coulomb(A, bn, bt, p.mu[i], r[n], r[t]);
+        LocalProblem<2> local{{A[0], A[1], A[2], A[3]}, {un - A[0] * r[n] - A[1] * r[t], ut - A[2] * r[n] - A[3] * r[t]}, p.mu[i]};
+        const LocalVector<2> R = Coulomb::solve(local);
+        r[n] = R[0], r[t] = R[1];
     }
 }
 

@@ -31,7 +31,10 @@ template <int D, class P>
 void add_height_mass(ContactRow<D, P>& r, const BodyMotion& height) {
     const double gx[3] = {r.nx, -r.ny, 0.0}, gy[3] = {r.ny, r.nx, 0.0};
     for (int p = 0; p < D; ++p)
-        for (int q = 0; q < D; ++q) r.W[p * D + q] += height.inv_mass_x * gx[p] * gx[q] + height.inv_mass_y * gy[p] * gy[q];
+        for (int q = p; q < D; ++q) {  // the upper triangle, mirrored: W stays exactly symmetric
+            r.W[p * D + q] += height.inv_mass_x * gx[p] * gx[q] + height.inv_mass_y * gy[p] * gy[q];
+            r.W[q * D + p] = r.W[p * D + q];
+        }
 }
 
 namespace detail {

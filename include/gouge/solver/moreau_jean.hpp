@@ -39,33 +39,10 @@
 #include "gouge/solver/nlgs.hpp"
 #include "gouge/solver/parallel_nlgs.hpp"
 #include "gouge/solver/step_report.hpp"
+#include "gouge/solver/step_settings.hpp"
 #include "gouge/solver/system.hpp"
 
 namespace gouge {
-
-/// Settings of the θ-method.
-struct StepSettings {
-    double dt = 1e-3;                  ///< time step h
-    double theta = 0.5;                ///< θ ∈ [0.5, 1]
-    double alert = 0.01;               ///< alert distance of the detection
-    double overlap_correction = 0.05;  ///< β of the gap term β g/h of overlaps (0: max(g, 0)/h; 1: g/h)
-    bool compute_error = true;         ///< natural-map error every step
-    NlgsSettings nlgs;                 ///< tolerance and cap
-    bool strips = true;                ///< sweep on the strips of strip_schedule.hpp where the cell is wide enough
-                                       ///< (false: one sweep in contact order)
-    int threads = 1;                   ///< OpenMP threads of the strip sweep (parallel_nlgs.hpp): any count, same bits
-
-    /// Throws gouge::Error naming the first invalid setting.
-    void validate() const {
-        require(dt > 0.0 && std::isfinite(dt), "step: the time step must be positive");
-        require(theta >= 0.5 && theta <= 1.0, "step: theta must lie in [0.5, 1]");
-        require(alert >= 0.0 && std::isfinite(alert), "step: the alert distance must be >= 0");
-        require(overlap_correction >= 0.0 && overlap_correction <= 1.0, "step: the overlap correction must lie in [0, 1]");
-        require(nlgs.tolerance > 0.0, "step: the solver tolerance must be positive");
-        require(nlgs.max_iterations >= 1, "step: the iteration cap must be at least 1");
-        require(threads >= 1 && threads <= 256, "step: threads must lie in 1..256");
-    }
-};
 
 /// Moreau–Jean stepping of a System<S> with pair law PairLaw and wall law WallLaw.
 template <Shape S, ContactLaw PairLaw, ContactLaw WallLaw>

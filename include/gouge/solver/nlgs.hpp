@@ -20,14 +20,9 @@
 #include <vector>
 
 #include "gouge/solver/contact_group.hpp"
+#include "gouge/solver/step_settings.hpp"
 
 namespace gouge {
-
-/// Settings of the NLGS.
-struct NlgsSettings {
-    double tolerance = 1.666e-4;  ///< on the quad norm (maxm: 16 × tolerance)
-    int max_iterations = 1000;    ///< iteration cap
-};
 
 /// Outcome of one NLGS solve.
 struct NlgsResult {

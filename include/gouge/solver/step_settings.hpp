@@ -1,0 +1,47 @@
+#pragma once
+// The settings of one Moreau–Jean step and of its NLGS (docs/method.md,
+// "Time stepping"), apart from the solver so that programs which only pass
+// them on (gouge-reproduce) need not compile it.
+#include <cmath>
+
+#include "gouge/core/error.hpp"
+
+namespace gouge {
+
+/// Settings of the NLGS.
+struct NlgsSettings {
+    double tolerance = 1.666e-4;  ///< on the quad norm (maxm: 16 × tolerance)
+    int max_iterations = 1000;    ///< iteration cap
+};
+
+/// β, the share of an overlap the gap term β g/h corrects in one step: the
+/// default of every scene and program (chosen in docs/accuracy.md,
+/// "Convergence in the numerical parameters"; 0: max(g, 0)/h, overlaps are
+/// left alone; 1: g/h, an overlap is removed in one step).
+inline constexpr double default_overlap_correction = 0.05;
+
+/// Settings of the θ-method.
+struct StepSettings {
+    double dt = 1e-3;                  ///< time step h
+    double theta = 0.5;                ///< θ ∈ [0.5, 1]
+    double alert = 0.01;               ///< alert distance of the detection
+    double overlap_correction = default_overlap_correction;  ///< β of the gap term β g/h of overlaps
+    bool compute_error = true;         ///< natural-map error every step
+    NlgsSettings nlgs;                 ///< tolerance and cap
+    bool strips = true;                ///< sweep on the strips of strip_schedule.hpp where the cell is wide enough
+                                       ///< (false: one sweep in contact order)
+    int threads = 1;                   ///< OpenMP threads of the strip sweep (parallel_nlgs.hpp): any count, same bits
+
+    /// Throws gouge::Error naming the first invalid setting.
+    void validate() const {
+        require(dt > 0.0 && std::isfinite(dt), "step: the time step must be positive");
+        require(theta >= 0.5 && theta <= 1.0, "step: theta must lie in [0.5, 1]");
+        require(alert >= 0.0 && std::isfinite(alert), "step: the alert distance must be >= 0");
+        require(overlap_correction >= 0.0 && overlap_correction <= 1.0, "step: the overlap correction must lie in [0, 1]");
+        require(nlgs.tolerance > 0.0, "step: the solver tolerance must be positive");
+        require(nlgs.max_iterations >= 1, "step: the iteration cap must be at least 1");
+        require(threads >= 1 && threads <= 256, "step: threads must lie in 1..256");
+    }
+};
+
+}  // namespace gouge
