@@ -63,6 +63,11 @@ def grid():
     return runs
 
 
+def pm(value, sem):
+    """'value ± sem' with two decimals, or the value alone when it has no standard error."""
+    return f"{value:.2f}" if math.isnan(sem) else f"{value:.2f} ± {sem:.2f}"
+
+
 def reference(rows, material):
     """[the reference run of a material]: its smallest step at the other defaults
     (empty if it has none)."""
@@ -110,7 +115,9 @@ def read(args, material, r):
         row[k + "_sem"] = v["sem"] if v["sem"] is not None else float("nan")
     row["alpha"] = b["pdf"]["alpha"]
     row["beta_pdf"] = b["pdf"]["beta"]
-    row["alpha_sem"] = row["beta_pdf_sem"] = float("nan")
+    # standard errors by batch means (summaries of older gouge-shear builds have none)
+    row["alpha_sem"] = b["pdf"].get("alpha_sem") if b["pdf"].get("alpha_sem") is not None else float("nan")
+    row["beta_pdf_sem"] = b["pdf"].get("beta_sem") if b["pdf"].get("beta_sem") is not None else float("nan")
     return row
 
 
@@ -184,7 +191,7 @@ def main():
                     f"{r['q_over_p']:.3f} ± {r['q_over_p_sem']:.3f} | {r['solid_fraction']:.4f} ± "
                     f"{r['solid_fraction_sem']:.4f} | {r['coordination']:.3f} ± {r['coordination_sem']:.3f} | "
                     f"{r['a_c']:.3f} ± {r['a_c_sem']:.3f} | {r['a_n']:.3f} ± {r['a_n_sem']:.3f} | "
-                    f"{r['a_t']:.3f} ± {r['a_t_sem']:.3f} | {r['alpha']:.2f} | {r['beta_pdf']:.2f} | "
+                    f"{r['a_t']:.3f} ± {r['a_t_sem']:.3f} | {pm(r['alpha'], r['alpha_sem'])} | {pm(r['beta_pdf'], r['beta_pdf_sem'])} | "
                     f"{r['iterations_per_step']:.0f} | {r['max_overlap']:.4f} | {r['wall_seconds']:.0f} | "
                     f"{r.get('within_1se', '')} |\n")
     # figure: each measure (rows) against each parameter (columns)

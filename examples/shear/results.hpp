@@ -117,9 +117,12 @@ nlohmann::json summary_json(RunRecord& r, const Cell& cell) {
     j["anisotropy"] = anisotropy_json("");
     j["anisotropy"]["method"] = "tensors (fabric and force tensors, docs/method.md, What is measured)";
     auto pdf_json = [&](const gouge::ForcePdf& fp) {
-        const auto fit = fp.fit(o.pdf);
+        const auto fit = fp.fit_with_errors(o.pdf);
         return nlohmann::json{{"alpha", finite_or_null(fit.alpha)},
                               {"beta", finite_or_null(fit.beta)},
+                              {"alpha_sem", finite_or_null(fit.alpha_sem)},
+                              {"beta_sem", finite_or_null(fit.beta_sem)},
+                              {"sem_batches", fit.batches},
                               {"alpha_range", {o.pdf.alpha_from, o.pdf.alpha_to}},
                               {"beta_range", {o.pdf.beta_from, o.pdf.beta_to}},
                               {"alpha_classes_used", fit.alpha_points},

@@ -166,6 +166,48 @@ TEST_CASE("Force PDF: alpha and beta of a known piecewise density come back", "[
     CHECK(d[0].density * 1.0 + d[1].density * 99.0 == Approx(1.0));
 }
 
+TEST_CASE("Force PDF: the batch standard errors of alpha and beta match the spread of independent samples", "[analysis]") {
+    // 24 independent samples of 80 000 forces: the standard deviation of their fits
+    // is the true standard error of one sample's; each sample's batch estimate
+    // (8 parts) must average to it (a batch estimate from 8 parts is itself
+    // uncertain by about 1/sqrt(14), 27 %, and 24 of them average to about 6 %)
+    const double alpha = 0.3, beta = 1.8;
+    std::mt19937_64 rng(31);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    std::vector<double> a, b, a_sem, b_sem;
+    for (int sample = 0; sample < 24; ++sample) {
+        ForcePdf pdf;
+        for (int k = 0; k < 80000; ++k) pdf.add_normalised(sample_piecewise(alpha, beta, u(rng)));
+        const auto fit = pdf.fit_with_errors({}, 8);
+        REQUIRE(fit.batches == 8);
+        REQUIRE(std::isfinite(fit.alpha_sem));
+        REQUIRE(std::isfinite(fit.beta_sem));
+        CHECK(fit.alpha == pdf.fit().alpha);  // the estimate is the whole sample's fit
+        a.push_back(fit.alpha), b.push_back(fit.beta), a_sem.push_back(fit.alpha_sem), b_sem.push_back(fit.beta_sem);
+    }
+    auto sd = [](const std::vector<double>& v) {
+        double m = 0.0, ss = 0.0;
+        for (double x : v) m += x / static_cast<double>(v.size());
+        for (double x : v) ss += (x - m) * (x - m);
+        return std::sqrt(ss / static_cast<double>(v.size() - 1));
+    };
+    auto mean = [](const std::vector<double>& v) {
+        double m = 0.0;
+        for (double x : v) m += x / static_cast<double>(v.size());
+        return m;
+    };
+    INFO("alpha: sd " << sd(a) << ", mean batch sem " << mean(a_sem) << "; beta: sd " << sd(b) << ", mean batch sem "
+                      << mean(b_sem));
+    // the spread of 24 fits is itself known to about 15 %
+    CHECK(mean(a_sem) == Approx(sd(a)).epsilon(0.4));
+    CHECK(mean(b_sem) == Approx(sd(b)).epsilon(0.4));
+    // and too few forces per part: no standard error rather than a wrong one
+    ForcePdf small;
+    for (int k = 0; k < 5000; ++k) small.add_normalised(sample_piecewise(alpha, beta, u(rng)));
+    CHECK(small.fit_with_errors({}, 8).batches == 0);
+    CHECK(std::isnan(small.fit_with_errors({}, 8).alpha_sem));
+}
+
 namespace {
 // The 2-core by plain recursive peeling: an oracle independent of Boost.
 std::vector<char> peel(std::size_t n, const std::vector<ContactEdge>& edges) {

@@ -8,7 +8,12 @@
 // [alpha_from, alpha_to]; β the slope of ln P against x over linear classes
 // of [beta_from, beta_to]; both by least squares weighted by the class counts
 // (the variance of ln(count) is about 1/count); classes with fewer than
-// `min_count` forces are left out.
+// `min_count` forces are left out. Their standard errors are batch means
+// (Flyvbjerg & Petersen 1989, with a fixed number of blocks): the forces, in
+// the order they were added, fall into `batches` consecutive parts of the
+// averaging window; each part is fitted alone, and the standard error is the
+// parts' standard deviation over √batches (a lower bound if a part is shorter
+// than the forces' correlation time).
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -31,6 +36,8 @@ struct ForcePdfFitSettings {
 struct ForcePdfFit {
     double alpha = NAN, beta = NAN;
     int alpha_points = 0, beta_points = 0;  ///< classes used
+    double alpha_sem = NAN, beta_sem = NAN;  ///< standard errors by batch means (fit_with_errors)
+    int batches = 0;                         ///< parts whose fits gave them (0: none computed)
     ForcePdfFitSettings settings;
 };
 
@@ -57,7 +64,7 @@ public:
         if (x > 0.0 && std::isfinite(x)) x_.push_back(static_cast<float>(x));
         sorted_ = false;
     }
-    /// The values accumulated (for a checkpoint).
+    /// The values accumulated, in the order added (for a checkpoint).
     [[nodiscard]] const std::vector<float>& values() const { return x_; }
     /// Replaces the values by `v` (from values()).
     void restore(std::vector<float> v) {
@@ -71,11 +78,11 @@ public:
     [[nodiscard]] std::vector<DensityClass> density(const std::vector<double>& edges) const {
         std::vector<DensityClass> out;
         if (edges.size() < 2 || x_.empty()) return out;
-        sort();
-        const double n = static_cast<double>(x_.size());
+        const std::vector<float>& x = sorted();
+        const double n = static_cast<double>(x.size());
         for (std::size_t k = 0; k + 1 < edges.size(); ++k) {
-            const auto lo = std::lower_bound(x_.begin(), x_.end(), static_cast<float>(edges[k]));
-            const auto hi = std::lower_bound(x_.begin(), x_.end(), static_cast<float>(edges[k + 1]));
+            const auto lo = std::lower_bound(x.begin(), x.end(), static_cast<float>(edges[k]));
+            const auto hi = std::lower_bound(x.begin(), x.end(), static_cast<float>(edges[k + 1]));
             const auto c = static_cast<std::size_t>(hi - lo);
             out.push_back({edges[k], edges[k + 1], static_cast<double>(c) / (n * (edges[k + 1] - edges[k])), c});
         }
@@ -100,6 +107,29 @@ public:
         return f;
     }
 
+    /// fit(), with α's and β's standard errors by batch means over `batches`
+    /// consecutive parts (none when a part would hold fewer than 1000 forces
+    /// or a part's fit fails).
+    [[nodiscard]] ForcePdfFit fit_with_errors(const ForcePdfFitSettings& s = {}, int batches = 8) const {
+        require(batches >= 2, "force PDF: need at least 2 batches for a standard error");
+        ForcePdfFit f = fit(s);
+        const std::size_t n = x_.size(), k = static_cast<std::size_t>(batches);
+        if (n / k < 1000) return f;
+        std::vector<double> a, b;
+        for (std::size_t part = 0; part < k; ++part) {
+            ForcePdf p;
+            p.x_.assign(x_.begin() + static_cast<std::ptrdiff_t>(n * part / k),
+                        x_.begin() + static_cast<std::ptrdiff_t>(n * (part + 1) / k));
+            const ForcePdfFit pf = p.fit(s);
+            a.push_back(pf.alpha);
+            b.push_back(pf.beta);
+        }
+        f.alpha_sem = batch_sem(a);
+        f.beta_sem = batch_sem(b);
+        f.batches = batches;
+        return f;
+    }
+
 private:
     // weighted least-squares slope of ln(density) against ln(x) or x
     static double slope(const std::vector<DensityClass>& d, bool log_x, double min_count, int& used) {
@@ -116,11 +146,26 @@ private:
         if (used < 2 || !(det > 0.0)) return NAN;
         return (sw * sxy - sx * sy) / det;
     }
-    void sort() const {
-        if (!sorted_) std::sort(x_.begin(), x_.end());
-        sorted_ = true;
+    // the standard deviation of the batches' values over √batches (NaN if one is not finite)
+    static double batch_sem(const std::vector<double>& v) {
+        double sum = 0.0;
+        for (double x : v) sum += x;
+        const double n = static_cast<double>(v.size()), mean = sum / n;
+        double ss = 0.0;
+        for (double x : v) ss += (x - mean) * (x - mean);
+        return std::sqrt(ss / (n - 1.0) / n);  // NaN propagates from a failed fit
     }
-    mutable std::vector<float> x_;
+    // the values sorted (a cached copy: x_ keeps the order of the window)
+    const std::vector<float>& sorted() const {
+        if (!sorted_) {
+            sorted_x_ = x_;
+            std::sort(sorted_x_.begin(), sorted_x_.end());
+            sorted_ = true;
+        }
+        return sorted_x_;
+    }
+    std::vector<float> x_;
+    mutable std::vector<float> sorted_x_;
     mutable bool sorted_ = false;
 };
 
