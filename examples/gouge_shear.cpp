@@ -96,10 +96,7 @@ int run(const Options& o, Law law) {
             return 2;
         }
         fmt::print("resumed from {} at step {} (strain {:.4f})\n", checkpoint.string(), st.step, cell.strain());
-        write_config(dir, o);
     } else {
-        fs::create_directories(dir);
-        write_config(dir, o);
         st.compaction_steps = cell.compact([&](int k, double H) {
             if (!o.quiet) fmt::print("  compacting: step {:6d}  thickness {:.3f}  nu {:.4f}\n", k, H, cell.solid_fraction());
             std::fflush(stdout);
@@ -114,6 +111,8 @@ int run(const Options& o, Law law) {
                    "(it must be below {:.2f})\n", o.bulk_margin, cell.thickness(), 0.45 * cell.thickness());
         return 2;
     }
+    fs::create_directories(dir);  // the first output, once every check has passed
+    write_config(dir, o);
     const double dt = cell.dt();
     const long total_steps = static_cast<long>(std::ceil(s.strain / (cell.shear_rate() * dt)));
     const long sample_every = std::max(1L, total_steps / 4000);

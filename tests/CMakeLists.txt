@@ -38,7 +38,8 @@ if(TARGET gouge-shear)
   else()
     set(reference_build OFF)
   endif()
-  # the trajectory is the scene's, whatever the thread count: 1 and 2 threads must both give the recorded hash
+  # the trajectory is the scene's, whatever the thread count: a run on 1 thread and one on THREADS must end
+  # alike on every build (and with the recorded hash on the reference build)
   add_test(NAME determinism.state_hash_2_threads COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gouge-shear>
            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/determinism-2 -DREFERENCE_BUILD=${reference_build} -DTHREADS=2
            -DRECORDED=f8735fe71df828b0 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.cmake)

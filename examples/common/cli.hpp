@@ -7,8 +7,8 @@
 //   - parse(): a bad option becomes one line "PROGRAM: error: ..." on stderr
 //     and exit status 2; --help prints the help and exit status 0;
 //   - --config FILE reads options from a TOML file (what the command line
-//     gives wins), and write_config() writes a run's effective options as
-//     such a file, so that `--config DIR/config.toml --out NEW` repeats it.
+//     gives wins), and config_text() gives a run's effective options as
+//     such a file (the programs write it as DIR/config.toml), so that `--config DIR/config.toml --out NEW` repeats it.
 #include <cmath>
 #include <filesystem>
 #include <optional>
@@ -60,7 +60,7 @@ CLI::Option* number(CLI::App& app, const std::string& name, T& target, const std
 }
 
 /// A new application with gouge's conventions: defaults shown in --help and
-/// written by write_config(), --config FILE (TOML) when `with_config`.
+/// given by config_text(), --config FILE (TOML) when `with_config`.
 inline void configure(CLI::App& app, bool with_config = true) {
     app.option_defaults()->always_capture_default();
     app.get_formatter()->column_width(34);

@@ -179,8 +179,10 @@ nlohmann::json summary_json(RunRecord& r, const Cell& cell) {
     j["shape"] = o.shape;
     if (o.shape == "polygon") j["sides"] = o.sides;
     j["side_side_pairs_per_step"] = double(st.side_side) / steps_d;
-    j["mu_s"] = o.mu_s;
-    j["mu_r"] = o.mu_r;
+    const auto& law = cell.law();  // the coefficients the solver used, read from the law itself
+    j["mu_s"] = law.mu_s;
+    if constexpr (requires { law.mu_r; }) j["mu_r"] = law.mu_r;
+    else j["mu_r"] = 0.0;  // Coulomb: no rolling resistance
     j["d_min"] = s.d_min;
     j["d_max"] = s.d_max;
     j["mean_diameter"] = cell.mean_diameter();

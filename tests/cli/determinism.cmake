@@ -2,10 +2,11 @@
 # thread count (run with THREADS = 1 and 2: the NLGS's strips are fixed by the
 # scene, solver/strip_schedule.hpp, and the norms are summed in block order).
 # The recorded hash is a change detector, not a physics test: the physics
-# bands (physics_bands.cmake) are the regression tests of the results.
-# Two runs of gouge-shear must end with the same state_hash (an FNV-1a hash of
-# every pose, velocity and wall position), and, on the reference build, with
-# the recorded one below.
+# bands (tests/cli/physics_bands.sh) are the regression tests of the results.
+# Two runs of gouge-shear, one on 1 thread and one on THREADS, must end with
+# the same state_hash (an FNV-1a hash of every pose, velocity and wall
+# position) on every build, and, on the reference build, with the recorded
+# one below.
 #
 # When the recorded value may legitimately change: any change of the
 # algorithm or of its defaults (detection, contact order, NLGS sweep, time
@@ -14,9 +15,11 @@
 # on purpose: rerun this test, check the physics tests still pass, and record
 # the new value with the commit that changes it.
 set(recorded_hash "${RECORDED}")
+set(threads_a 1)
+set(threads_b ${THREADS})
 foreach(run a b)
   file(REMOVE_RECURSE ${OUT}/${run})
-  execute_process(COMMAND ${EXE} --particles 80 --strain 0.04 --seed 3 --quiet --threads ${THREADS} --out ${OUT}/${run}
+  execute_process(COMMAND ${EXE} --particles 80 --strain 0.04 --seed 3 --quiet --threads ${threads_${run}} --out ${OUT}/${run}
                   RESULT_VARIABLE rc OUTPUT_QUIET)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "gouge-shear exited with ${rc}")
@@ -25,7 +28,7 @@ foreach(run a b)
   string(JSON hash_${run} GET "${summary}" state_hash)
 endforeach()
 if(NOT hash_a STREQUAL hash_b)
-  message(FATAL_ERROR "two identical runs differ: ${hash_a} and ${hash_b}")
+  message(FATAL_ERROR "the runs on 1 and ${THREADS} threads differ: ${hash_a} and ${hash_b}")
 endif()
 message(STATUS "state hash ${hash_a}")
 if(REFERENCE_BUILD)

@@ -252,7 +252,7 @@ TEST_CASE("Strip NLGS: the blocks partition the contacts; 1 and 2 threads give t
     };
     CHECK(solve(1) == solve(2));
     CHECK(solve(1) == solve(3));
-    // the same shear with 1 and 2 threads (and with 2 once more): the same trajectory, bit for bit
+    // the same shear with 1 and 2 threads: the same trajectory, bit for bit
     auto shear = [&](int threads) {
         ShearCellSettings t = s;
         t.threads = threads;

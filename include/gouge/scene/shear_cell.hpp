@@ -53,11 +53,11 @@ struct ShearCellSettings {
     double strain = 2.0;             ///< total shear strain γ
     double strain_per_step = 2e-4;   ///< Δγ per step (sets h = Δγ / γ̇) when dt is 0
     double dt = 0.0;                 ///< time step; 0: from strain_per_step
-    double theta = 0.5;              ///< θ of the Moreau–Jean scheme
+    double theta = StepSettings{}.theta;  ///< θ of the Moreau–Jean scheme
     double overlap_correction = default_overlap_correction;  ///< β: overlaps enter the gap term as β g/h (1: g/h,
                                        ///< pushed apart in one step; 0 lets them drift, 10-25 % of d for triangles and squares at γ = 2)
     double alert = 0.02;             ///< alert distance / d
-    double tolerance = 1.666e-4;     ///< NLGS tolerance (quad norm)
+    double tolerance = NlgsSettings{}.tolerance;  ///< NLGS tolerance (quad norm)
     int max_iterations = 2000;       ///< NLGS iteration cap
     double wall_mass = 0.0;          ///< top wall mass (or the Lees–Edwards height's); 0: ρ L d (one layer of grains)
     double loose_fraction = 0.5;     ///< solid fraction of the random placement
@@ -260,6 +260,8 @@ public:
     [[nodiscard]] const Stepper& stepper() const { return *stepper_; }
     /// The settings.
     [[nodiscard]] const ShearCellSettings& settings() const { return s_; }
+    /// The particles' contact law (its coefficients are the run's).
+    [[nodiscard]] const PairLaw& law() const { return law_; }
 
 private:
     template <class Archive, Shape S2, ContactLaw L2>

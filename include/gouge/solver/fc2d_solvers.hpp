@@ -1,6 +1,6 @@
 #pragma once
 // Solvers for stand-alone 2D frictional contact problems u = W r + q
-// (io/fc2d_problem.hpp), as policies behind one call, solve_fc2d<Solver>:
+// (solver/fc2d_problem.hpp; read and written by io/fc2d_problem.hpp), as policies behind one call, solve_fc2d<Solver>:
 //
 // * Fc2dNlgs: nonlinear Gauss–Seidel over the contacts (Jean & Moreau 1992;
 //   the method of moreau_jean.hpp, here on an assembled W), each local 2×2

@@ -6,15 +6,21 @@
 //   Radjai & Richefeu, "Contact dynamics as a nonsmooth discrete element method",
 //   Mech. Mater. 41 (2009).
 //
-// One step of size h (docs/method.md, "Time stepping"):
-//   1. predicted configuration x_m = x + (1 − θ) h v; broad phase (CellGrid),
-//      narrow phase (collide overloads, found by ADL) → contact frames, each
-//      turned at once into a contact row (W block, gap term β g/h or g/h);
-//   2. warm start from the previous step's impulses of persistent contacts;
-//   3. free velocity v_free = v + h M⁻¹ F_ext, plus the warm-start impulses;
-//   4. NLGS (nlgs.hpp) to tolerance or cap; the natural-map error;
-//   5. v ← v_free + M⁻¹ H R (already done by the NLGS), and
-//      x ← x + h (θ v_new + (1 − θ) v_old).
+// One step of size h (docs/method.md, "Time stepping"; docs/architecture.md,
+// "The pipeline of one step"), in the stages of step():
+//   detect      predicted configuration x_m = x + (1 − θ) h v; broad phase
+//               (CellGrid), narrow phase (collide overloads, found by ADL) →
+//               contact manifolds of one or two points;
+//   rows        a contact row per point (W block, the law's parameters, gap
+//               term β g/h of overlaps);
+//   free        free velocity v_free = v + h M⁻¹ F_ext;
+//   warm_start  the previous step's impulses of persistent contacts applied;
+//   solve       NLGS (nlgs.hpp, parallel_nlgs.hpp) to tolerance or cap;
+//   error       the natural-map error (and, in a Lees–Edwards cell, the image
+//               rows appended to the pairs for the analysis);
+//   integrate   v ← v_free + M⁻¹ H R (done by the NLGS), and
+//               x ← x + h (θ v_new + (1 − θ) v_old);
+//   walls       the walls' (or the Lees–Edwards height's) motion.
 // Particle–particle contacts follow PairLaw, particle–wall contacts WallLaw:
 // a scene whose particles have no rolling friction carries no third unknown
 // for them. A Lees–Edwards cell (sys.lees_edwards) is periodic in y too: the

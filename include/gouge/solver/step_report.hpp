@@ -1,5 +1,5 @@
 #pragma once
-// What one time step reports (docs/architecture.md, "Stages").
+// What one time step reports (docs/architecture.md, "The pipeline of one step").
 #include <array>
 #include <cstddef>
 #include <string_view>
