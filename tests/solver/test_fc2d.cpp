@@ -79,6 +79,33 @@ TEST_CASE("fc2d reader: a dense W is stored column-major, as Siconos stores it",
     CHECK((Eigen::MatrixXd(back.W) - Eigen::MatrixXd(s.W)).norm() == 0.0);
 }
 
+TEST_CASE("fc2d reader: sparse-block and CSparse matrices are read in Siconos's orders (a non-symmetric W)", "[fc2d][io]") {
+    // W = [1 2 5 6; 3 4 7 8; 0 0 9 10; 0 0 11 12]: blocks (0,0), (0,1), (1,1), none at (1,0).
+    // Sparse-block: Siconos's SBM stores block entry (i, j) at i + j nbRows and
+    // SBM_write_in_file prints it in that order (numerics/src/linalg/SparseBlockMatrix.c),
+    // so each block's values come column by column.
+    const std::string sbm = "2\n2\n1\n4\n4\n3\n2\n2\n2\t4\t\n2\t4\t\n3\n3\n0\t2\t3\t\n0\t1\t1\t\n"
+                            "0\n1\n3\n2\n4\n1\n5\n7\n6\n8\n2\n9\n11\n10\n12\n0.1 0.2 0.3 0.4\n0.5 0.6\n";
+    // CSparse (cs_print): under "col j" each line is "row : value"
+    const std::string csc = "2\n2\n2\n4\n4\n2\nCSparse Version 3.1.9\n4-by-4, nzmax: 12 nnz: 12, 1-norm: 36\n"
+                            "    col 0 : locations 0 to 1\n      0 : 1\n      1 : 3\n"
+                            "    col 1 : locations 2 to 3\n      0 : 2\n      1 : 4\n"
+                            "    col 2 : locations 4 to 7\n      0 : 5\n      1 : 7\n      2 : 9\n      3 : 11\n"
+                            "    col 3 : locations 8 to 11\n      0 : 6\n      1 : 8\n      2 : 10\n      3 : 12\n"
+                            "0.1 0.2 0.3 0.4\n0.5 0.6\n";
+    Eigen::MatrixXd expected(4, 4);
+    expected << 1, 2, 5, 6, 3, 4, 7, 8, 0, 0, 9, 10, 0, 0, 11, 12;
+    for (const auto& [text, name] : {std::pair{sbm, "sparse-block.dat"}, std::pair{csc, "csparse.dat"}}) {
+        const auto p = parse_fc2d(text, name);
+        INFO(name);
+        CHECK((Eigen::MatrixXd(p.W) - expected).norm() == 0.0);
+        CHECK(p.q[3] == 0.4);
+        CHECK(p.mu[1] == 0.6);
+        // and the writer's sparse-block text reads back to the same, not the transposed, W
+        CHECK((Eigen::MatrixXd(parse_fc2d(format_fc2d(p), "round trip").W) - expected).norm() == 0.0);
+    }
+}
+
 TEST_CASE("fc2d reader: broken files get an error naming the file, the line and what was expected", "[fc2d][io]") {
     const std::string good = text_of(data_dir / "FrictionContactProblem00394.dat");
     CHECK(error_of("") .find("broken.dat: line 1: the file ends where the dimension (2) was expected") == 0);
