@@ -102,6 +102,8 @@ def read(args, material, r):
         return None
     with open(path) as f:
         j = json.load(f)
+    if j["status"] == "interrupted":  # stopped by a signal: it can be resumed, and is not a point yet
+        return None
     b = j["bulk"]
     row = {"material": material, "step": r["step"], "theta": r["theta"], "beta": r["beta"], "tol": r["tol"],
            "status": j["status"], "particles": j["particles"], "cell": j.get("cell", "walls"),

@@ -13,7 +13,6 @@
 #include "gouge/analysis/height_profiles.hpp"
 #include "gouge/analysis/steady_state.hpp"
 #include "gouge/analysis/stress.hpp"
-#include "gouge/broadphase/all_pairs.hpp"
 #include "gouge/broadphase/grid.hpp"
 #include "gouge/collide/contact_manifold.hpp"
 #include "gouge/collide/disk_disk.hpp"

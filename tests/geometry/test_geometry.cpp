@@ -4,7 +4,7 @@
 #include <random>
 #include <set>
 
-#include "gouge/broadphase/all_pairs.hpp"
+#include "support/all_pairs.hpp"
 #include "gouge/broadphase/grid.hpp"
 #include "gouge/collide/disk_disk.hpp"
 #include "gouge/collide/wall.hpp"
