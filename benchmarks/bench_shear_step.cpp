@@ -17,6 +17,7 @@ namespace {
 int compaction_steps = 20000;  // cap on the (untimed) preparation
 int threads = 1;               // NLGS threads of the timed steps
 bool lees_edwards = false;     // the wall-free Lees-Edwards cell instead of the walls
+bool conjugate_gradient = false;  // NNCG-accelerated NLGS in the timed steps (the warm-up without)
 
 template <class S, class Law>
 void run(const std::string& shape, std::size_t n, double mu_r, Law law, int steps, double warmup,
@@ -31,6 +32,7 @@ void run(const std::string& shape, std::size_t n, double mu_r, Law law, int step
     cell.compact();
     cell.start_shear();
     while (cell.strain() < warmup) cell.step();
+    if (conjugate_gradient) cell.set_conjugate_gradient(true);  // the same state as without it
     gouge::StageSeconds stages;
     double iters = 0, contacts = 0, side_side = 0;
     std::size_t updates = 0, converged = 0;
@@ -74,6 +76,8 @@ int main(int argc, char** argv) {
     number(app, "warmup-strain", warmup, "strain sheared before timing", 0.0, 10.0);
     number(app, "threads", threads, "NLGS threads", 1, 256);
     app.add_flag("--lees-edwards", lees_edwards, "the wall-free Lees-Edwards cell (default: the walls)");
+    app.add_flag("--conjugate-gradient", conjugate_gradient,
+                 "NNCG-accelerated NLGS in the timed steps (serial, contact order; the warm-up without it)");
     number(app, "compaction-steps", compaction_steps, "cap on the compaction steps of the preparation", 1, 1000000);
     gouge::bench::add_provenance(app, where);
     if (const auto status = gouge_cli::parse(app, argc, argv)) return *status;

@@ -81,6 +81,8 @@ inline void declare_options(CLI::App& app, Options& o) {
     number(app, "alert", c.alert, "alert distance / d", 0.0, 1.0);
     number(app, "tol", c.tolerance, "NLGS tolerance (quad norm)", 1e-14, 1.0);
     number(app, "max-iter", c.max_iterations, "NLGS iteration cap", 1, 100000000);
+    app.add_flag("--conjugate-gradient", c.conjugate_gradient,
+                 "NNCG-accelerated NLGS (Silcowitz et al. 2010; serial, contact order; docs/performance.md)");
     number(app, "wall-mass", c.wall_mass, "mass of the top wall, or of the Lees-Edwards cell's height (0: rho L d)", 0.0, 1e12);
     number(app, "seed", c.seed, "random seed", 0, 9.2e18);
     number(app, "threads", o.threads, "OpenMP threads of the NLGS strip sweep (any count gives the same trajectory)", 1, 64);
@@ -133,6 +135,9 @@ inline void finish_options(CLI::App& app, Options& o) {
     if (o.profile_classes != 0 && o.profile_classes < 3)
         throw UsageError(fmt::format("--profile-classes: {} is too few (0: automatic, or at least 3)",
                                             o.profile_classes));
+    if (c.conjugate_gradient && o.threads > 1)
+        throw UsageError(fmt::format("--threads {}: --conjugate-gradient solves on one thread; run it with --threads 1",
+                                     o.threads));
     if (o.cell_kind == "lees-edwards" && o.threads > 1)
         throw UsageError(fmt::format("--threads {}: the Lees-Edwards cell solves on one thread (the NLGS "
                                             "strips do not wrap in y yet); run it with --threads 1", o.threads));

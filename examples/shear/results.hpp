@@ -195,6 +195,7 @@ nlohmann::json summary_json(RunRecord& r, const Cell& cell) {
     j["target_inertial_number"] = s.inertial_number;
     j["tolerance"] = s.tolerance;
     j["max_iterations"] = s.max_iterations;
+    j["conjugate_gradient"] = s.conjugate_gradient;
     j["wall_mass"] = cell.wall_mass();
     j["seed"] = s.seed;
     j["threads"] = o.threads;

@@ -84,6 +84,36 @@ TEST_CASE("Sheared disks, gap term g/h: the same stresses and overlaps below 0.5
     check_cell(RollingFriction(0.4, 0.1), 200, 0.3, true, 0.005);
 }
 
+TEST_CASE("NNCG-accelerated NLGS: a sheared cell's steps in fewer sweeps, to the same accuracy", "[scene][shear]") {
+    ShearCellSettings s;
+    s.particles = 200;
+    s.seed = 4;
+    ShearCell<Disk, RollingFriction> plain(s, RollingFriction(0.4, 0.1));
+    plain.compact();
+    plain.start_shear();
+    for (int k = 0; k < 100; ++k) plain.step();
+    ShearCell<Disk, RollingFriction> accelerated = plain;  // the same state
+    accelerated.set_conjugate_gradient(true);
+    auto run = [](auto& cell) {
+        double sweeps = 0.0, worst_error = 0.0, converged = 0.0;
+        for (int k = 0; k < 40; ++k) {
+            const auto c = cell.step();
+            sweeps += c.report.solve.iterations;
+            converged += c.report.solve.converged;
+            worst_error = std::max(worst_error, c.report.natural_map_error);
+        }
+        return std::make_tuple(sweeps, converged, worst_error);
+    };
+    const auto [plain_sweeps, plain_converged, plain_error] = run(plain);
+    const auto [cg_sweeps, cg_converged, cg_error] = run(accelerated);
+    INFO("sweeps " << plain_sweeps << " against " << cg_sweeps << "; worst natural-map error " << plain_error
+                   << " against " << cg_error);
+    CHECK(plain_converged == 40.0);
+    CHECK(cg_converged == 40.0);
+    CHECK(cg_sweeps < 0.8 * plain_sweeps);
+    CHECK(cg_error < 2.0 * plain_error);  // it stops on the same norms, after a sweep
+}
+
 TEST_CASE("Shear cell settings: invalid values are refused with a sentence", "[scene]") {
     ShearCellSettings s;
     s.d_min = 2.0;

@@ -106,7 +106,10 @@ TEST_CASE("Vertical stack of disks under gravity: contact forces equal the weigh
     }
     sys.add_wall(HorizontalWall{0.0, 1.0, 0.0});
     sys.gravity = {0.0, -g};
-    MoreauJean<Disk, Coulomb, RoughWall> stepper(Coulomb(0.4), RoughWall{}, tight(h));
+    StepSettings settings = tight(h);
+    settings.nlgs.conjugate_gradient = GENERATE(false, true);  // plain and NNCG-accelerated sweeps: the same forces
+    INFO("conjugate gradient " << settings.nlgs.conjugate_gradient);
+    MoreauJean<Disk, Coulomb, RoughWall> stepper(Coulomb(0.4), RoughWall{}, settings);
     for (int k = 0; k < 5; ++k) {
         const auto rep = stepper.step(sys);
         REQUIRE(rep.solve.converged);

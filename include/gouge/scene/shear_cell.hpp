@@ -59,6 +59,7 @@ struct ShearCellSettings {
     double alert = 0.02;             ///< alert distance / d
     double tolerance = NlgsSettings{}.tolerance;  ///< NLGS tolerance (quad norm)
     int max_iterations = 2000;       ///< NLGS iteration cap
+    bool conjugate_gradient = false;  ///< NNCG-accelerated NLGS (solver/nlgs.hpp; serial, contact order)
     double wall_mass = 0.0;          ///< top wall mass (or the Lees–Edwards height's); 0: ρ L d (one layer of grains)
     double loose_fraction = 0.5;     ///< solid fraction of the random placement
     int compaction_max_steps = 20000;  ///< cap on compaction steps
@@ -260,6 +261,14 @@ public:
     [[nodiscard]] const Stepper& stepper() const { return *stepper_; }
     /// The settings.
     [[nodiscard]] const ShearCellSettings& settings() const { return s_; }
+    /// Switches the NNCG acceleration of the shear's NLGS on or off (after start_shear).
+    void set_conjugate_gradient(bool on) {
+        require(stepper_.has_value(), "shear cell: set_conjugate_gradient needs start_shear first");
+        s_.conjugate_gradient = on;
+        NlgsSettings n = stepper_->settings().nlgs;
+        n.conjugate_gradient = on;
+        stepper_->set_nlgs(n);
+    }
     /// The particles' contact law (its coefficients are the run's).
     [[nodiscard]] const PairLaw& law() const { return law_; }
 
@@ -287,6 +296,7 @@ private:
         st.alert = s_.alert;
         st.nlgs.tolerance = s_.tolerance;
         st.nlgs.max_iterations = s_.max_iterations;
+        st.nlgs.conjugate_gradient = s_.conjugate_gradient;
         return st;
     }
 

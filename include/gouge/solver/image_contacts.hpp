@@ -55,6 +55,18 @@ inline void apply_image_impulse(const ContactRow<D, P>& r, const std::type_ident
 }
 }  // namespace detail
 
+/// The image rows (found by nlgs()'s conjugate gradient).
+template <ContactLaw L>
+std::vector<RowOf<L>>& rows_of(ImageContacts<L>& g) {
+    return g.group.rows;
+}
+/// Pushes the impulse change dR of an image row into its bodies and the height.
+template <ContactLaw L>
+void push_impulse(const ImageContacts<L>& g, const RowOf<L>& r, const LocalVector<L::dofs>& dR,
+                  std::span<BodyMotion> motion) {
+    detail::apply_image_impulse(r, dR, motion[r.i], motion[r.j], motion[g.height]);
+}
+
 /// One Gauss–Seidel sweep over the image rows (found by nlgs()).
 template <ContactLaw L>
 void sweep(ImageContacts<L>& g, std::span<BodyMotion> motion, bool forward, detail::NormSums& sums) {

@@ -93,6 +93,8 @@ public:
     [[nodiscard]] const ContactGroup<WallLaw>& wall_contacts() const { return walls_; }
     /// The settings in use.
     [[nodiscard]] const StepSettings& settings() const { return settings_; }
+    /// Replaces the NLGS settings (tolerance, cap, acceleration) from the next step on.
+    void set_nlgs(const NlgsSettings& s) { settings_.nlgs = s; settings_.validate(); }
 
     /// What the next step needs of this one (the keys and impulses of its
     /// contacts, for the warm start), written for a checkpoint.
@@ -237,6 +239,10 @@ private:
         if (const LeesEdwards* le = lees_edwards(sys)) {
             ImageContacts<PairLaw> images{images_, le->body};
             rep.solve = nlgs(motion, settings_.nlgs, pairs_, walls_, images);
+            return;
+        }
+        if (settings_.nlgs.conjugate_gradient) {  // NNCG: serial, in contact order
+            rep.solve = nlgs(motion, settings_.nlgs, pairs_, walls_);
             return;
         }
         double reach = 0.0;

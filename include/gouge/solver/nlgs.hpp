@@ -16,7 +16,10 @@
 #include <cmath>
 #include <type_traits>
 #include <cstddef>
+#include <optional>
 #include <span>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include "gouge/solver/contact_group.hpp"
@@ -165,8 +168,91 @@ void apply_impulses(const ContactGroup<L>& g, std::span<BodyMotion> motion) {
     for (const auto& r : g.rows) detail::apply_impulse(r, r.R, motion[r.i], motion[r.j]);
 }
 
+namespace detail {
+/// A group's rows (ImageContacts brings its own overload, found by ADL).
+template <ContactLaw L>
+std::vector<RowOf<L>>& rows_of(ContactGroup<L>& g) {
+    return g.rows;
+}
+/// Pushes the impulse change dR of one of a group's rows into its bodies.
+template <ContactLaw L>
+void push_impulse(const ContactGroup<L>& /*g*/, const RowOf<L>& r, const LocalVector<L::dofs>& dR,
+                  std::span<BodyMotion> motion) {
+    apply_impulse(r, dR, motion[r.i], motion[r.j]);
+}
+
+/// The nonsmooth nonlinear conjugate gradient (NNCG) of Silcowitz, Niebe &
+/// Erleben (2010) around the Gauss–Seidel map x ↦ GS(x): with the step
+/// d_k = GS(x_k) − x_k, β_k = |d_k|² / |d_{k−1}|² (restart, β = 0, when
+/// β > 1), the iterate x_{k+1} = GS(x_k) + β_k p_{k−1} and the direction
+/// p_k = d_k + β_k p_{k−1}. The extrapolated impulses may leave the cones for
+/// a moment: the next sweep's exact local solves bring each contact back, and
+/// the solve ends on a sweep.
+template <class... G>
+class ConjugateGradient {
+public:
+    explicit ConjugateGradient(G&... groups) { init(std::index_sequence_for<G...>{}, groups...); }
+    /// After a sweep: the step's norm, β, and the extrapolation applied to
+    /// the impulses and the body velocities.
+    void extrapolate(std::span<BodyMotion> motion, G&... groups) {
+        extrapolate(std::index_sequence_for<G...>{}, motion, groups...);
+    }
+
+private:
+    template <std::size_t... I>
+    void init(std::index_sequence<I...>, G&... groups) {
+        (std::get<I>(state_).resize(rows_of(groups)), ...);
+    }
+    template <std::size_t... I>
+    void extrapolate(std::index_sequence<I...>, std::span<BodyMotion> motion, G&... groups) {
+        double d2 = 0.0;
+        (std::get<I>(state_).add_step(rows_of(groups), d2), ...);
+        double beta = previous_d2_ > 0.0 ? d2 / previous_d2_ : 0.0;
+        if (beta > 1.0) beta = 0.0;  // restart
+        (std::get<I>(state_).advance(groups, rows_of(groups), beta, motion), ...);
+        previous_d2_ = d2;
+    }
+    template <class Group>
+    struct State {
+        using Row = std::remove_cvref_t<decltype(rows_of(std::declval<Group&>())[0])>;
+        using Vec = decltype(Row::R);
+        std::vector<Vec> previous, direction;
+        void resize(const std::vector<Row>& rows) {
+            previous.resize(rows.size());
+            direction.assign(rows.size(), Vec{});
+            for (std::size_t k = 0; k < rows.size(); ++k) previous[k] = rows[k].R;
+        }
+        void add_step(const std::vector<Row>& rows, double& d2) const {
+            for (std::size_t k = 0; k < rows.size(); ++k)
+                for (std::size_t q = 0; q < rows[k].R.size(); ++q) {
+                    const double d = rows[k].R[q] - previous[k][q];
+                    d2 += d * d;
+                }
+        }
+        void advance(const Group& g, std::vector<Row>& rows, double beta, std::span<BodyMotion> motion) {
+            for (std::size_t k = 0; k < rows.size(); ++k) {
+                Vec& R = rows[k].R;
+                Vec dR{};
+                for (std::size_t q = 0; q < R.size(); ++q) {
+                    const double d = R[q] - previous[k][q];
+                    dR[q] = beta * direction[k][q];
+                    direction[k][q] = d + dR[q];
+                    R[q] += dR[q];
+                }
+                if (beta > 0.0) push_impulse(g, rows[k], dR, motion);
+                previous[k] = R;
+            }
+        }
+    };
+    std::tuple<State<G>...> state_;
+    double previous_d2_ = 0.0;
+};
+}  // namespace detail
+
 /// NLGS over all the given groups (ContactGroup, or ImageContacts of a
-/// Lees–Edwards cell) until converged or capped.
+/// Lees–Edwards cell) until converged or capped; with
+/// `s.conjugate_gradient`, each sweep is followed by the NNCG extrapolation
+/// (detail::ConjugateGradient).
 template <class... G>
 NlgsResult nlgs(std::span<BodyMotion> motion, const NlgsSettings& s, G&... groups) {
     NlgsResult res;
@@ -175,6 +261,8 @@ NlgsResult nlgs(std::span<BodyMotion> motion, const NlgsSettings& s, G&... group
         res.converged = true;
         return res;
     }
+    std::optional<detail::ConjugateGradient<G...>> cg;
+    if (s.conjugate_gradient) cg.emplace(groups...);
     for (int it = 0; it < s.max_iterations; ++it) {
         detail::NormSums sums;
         const bool forward = (it % 2) == 0;
@@ -190,6 +278,7 @@ NlgsResult nlgs(std::span<BodyMotion> motion, const NlgsSettings& s, G&... group
             res.converged = true;
             break;
         }
+        if (cg) cg->extrapolate(motion, groups...);
     }
     return res;
 }

@@ -12,6 +12,7 @@ namespace gouge {
 struct NlgsSettings {
     double tolerance = 1.666e-4;  ///< on the quad norm (maxm: 16 × tolerance)
     int max_iterations = 1000;    ///< iteration cap
+    bool conjugate_gradient = false;  ///< NNCG acceleration of the sweeps (nlgs.hpp; serial, contact order)
 };
 
 /// β, the share of an overlap the gap term β g/h corrects in one step: the
