@@ -18,6 +18,7 @@
 #include <cmath>
 #include <vector>
 
+#include "gouge/analysis/block_average.hpp"
 #include "gouge/analysis/contact_forces.hpp"
 #include "gouge/core/error.hpp"
 
@@ -124,8 +125,9 @@ public:
             a.push_back(pf.alpha);
             b.push_back(pf.beta);
         }
-        f.alpha_sem = batch_sem(a);
-        f.beta_sem = batch_sem(b);
+        // the parts are independent by construction: the plain standard error of their mean (NaN if a fit failed)
+        f.alpha_sem = block_average(a).naive_sem;
+        f.beta_sem = block_average(b).naive_sem;
         f.batches = batches;
         return f;
     }
@@ -145,15 +147,6 @@ private:
         const double det = sw * sxx - sx * sx;
         if (used < 2 || !(det > 0.0)) return NAN;
         return (sw * sxy - sx * sy) / det;
-    }
-    // the standard deviation of the batches' values over √batches (NaN if one is not finite)
-    static double batch_sem(const std::vector<double>& v) {
-        double sum = 0.0;
-        for (double x : v) sum += x;
-        const double n = static_cast<double>(v.size()), mean = sum / n;
-        double ss = 0.0;
-        for (double x : v) ss += (x - mean) * (x - mean);
-        return std::sqrt(ss / (n - 1.0) / n);  // NaN propagates from a failed fit
     }
     // the values sorted (a cached copy: x_ keeps the order of the window)
     const std::vector<float>& sorted() const {

@@ -265,9 +265,7 @@ public:
     void set_conjugate_gradient(bool on) {
         require(stepper_.has_value(), "shear cell: set_conjugate_gradient needs start_shear first");
         s_.conjugate_gradient = on;
-        NlgsSettings n = stepper_->settings().nlgs;
-        n.conjugate_gradient = on;
-        stepper_->set_nlgs(n);
+        stepper_->set_nlgs(step_settings().nlgs);
     }
     /// The particles' contact law (its coefficients are the run's).
     [[nodiscard]] const PairLaw& law() const { return law_; }
