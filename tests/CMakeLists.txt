@@ -64,7 +64,13 @@ if(TARGET gouge-rolling-work)
            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/rolling-work -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/rolling_work.cmake)
 endif()
 add_test(NAME package.consumer COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_BINARY_DIR}
-         ${CMAKE_CURRENT_SOURCE_DIR}/consumer)
+         ${CMAKE_CURRENT_SOURCE_DIR}/consumer ${PROJECT_SOURCE_DIR}/README.md)
+# the API reference builds without a warning (scripts/apidoc fails on any)
+add_test(NAME docs.apidoc COMMAND ${CMAKE_COMMAND} -E env GOUGE_APIDOC_OUT=${CMAKE_CURRENT_BINARY_DIR}/apidoc
+         ${PROJECT_SOURCE_DIR}/scripts/apidoc)
+add_test(NAME package.downstream COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/downstream/run.sh ${PROJECT_BINARY_DIR}
+         ${PROJECT_SOURCE_DIR})
+set_tests_properties(package.downstream PROPERTIES COST 1000)  # the longest (three builds): started first
 if(TARGET gouge-reproduce)
   add_test(NAME cli.reproduce_bad_options COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_reproduce_cli.sh
            $<TARGET_FILE:gouge-reproduce>)

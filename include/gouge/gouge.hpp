@@ -27,7 +27,6 @@
 #include "gouge/io/read_file.hpp"
 #include "gouge/io/svg_network.hpp"
 #include "gouge/io/vtk_writer.hpp"
-#include "gouge/law/cohesive_coulomb.hpp"
 #include "gouge/law/concepts.hpp"
 #include "gouge/law/cone_projection.hpp"
 #include "gouge/law/coulomb.hpp"

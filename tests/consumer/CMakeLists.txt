@@ -4,3 +4,6 @@ project(gouge_consumer LANGUAGES CXX)
 find_package(gouge 0.1 REQUIRED)
 add_executable(consumer main.cpp)
 target_link_libraries(consumer PRIVATE gouge::gouge)
+# the README's example program, extracted by run.sh
+add_executable(readme-example ${README_EXAMPLE})
+target_link_libraries(readme-example PRIVATE gouge::gouge)

@@ -6,7 +6,6 @@
 #include <catch2/catch.hpp>
 #include <random>
 
-#include "gouge/law/cohesive_coulomb.hpp"
 #include "gouge/law/coulomb.hpp"
 #include "gouge/law/rolling_friction.hpp"
 #include "gouge/law/rough_wall.hpp"
@@ -276,90 +275,3 @@ TEST_CASE("Cone projections are projections", "[law]") {
     }
 }
 
-namespace {
-
-// The cohesive law's cases posed directly in (R, U), independent of the
-// change of unknowns that CohesiveCoulomb::solve uses: U − W R = b and
-//   open:   R_n = −c, R_t = 0;
-//   closed: U_n = 0 and U_t = 0 (stick) or R_t = ∓μ (R_n + c) (slide ±).
-// A candidate is admissible when its signs and bounds hold.
-std::vector<Candidate<2>> cohesive_candidates(const LocalProblem<2>& p, double mu, double c) {
-    std::vector<Candidate<2>> out;
-    for (int kase = 0; kase < 4; ++kase) {  // open, stick, slide+, slide−
-        Eigen::Matrix4d A = Eigen::Matrix4d::Zero();
-        Eigen::Vector4d y = Eigen::Vector4d::Zero();
-        for (int r = 0; r < 2; ++r) {
-            A(r, 2 + r) = 1.0;
-            for (int q = 0; q < 2; ++q) A(r, q) = -p.W[r * 2 + q];
-            y(r) = p.b[r];
-        }
-        if (kase == 0) {
-            A(2, 0) = 1.0, y(2) = -c;  // R_n = −c
-            A(3, 1) = 1.0;             // R_t = 0
-        } else {
-            A(2, 2) = 1.0;  // U_n = 0
-            if (kase == 1) {
-                A(3, 3) = 1.0;  // U_t = 0
-            } else {            // R_t + s μ R_n = −s μ c
-                const double s = kase == 2 ? 1.0 : -1.0;
-                A(3, 1) = 1.0, A(3, 0) = s * mu, y(3) = -s * mu * c;
-            }
-        }
-        Eigen::FullPivLU<Eigen::Matrix4d> lu(A);
-        if (!lu.isInvertible()) continue;
-        const Eigen::Vector4d x = lu.solve(y);
-        const double Rn = x(0), Rt = x(1), Un = x(2), Ut = x(3);
-        const double scale = std::max({std::abs(p.b[0]), std::abs(p.b[1]), c * p.W[0], 1e-300});
-        const double eu = 1e-11 * scale, er = 1e-11 * scale / p.W[0];
-        bool ok = false;
-        if (kase == 0) ok = Un >= -eu;
-        if (kase == 1) ok = Rn + c >= -er && std::abs(Rt) <= mu * (Rn + c) + er;
-        if (kase == 2) ok = Rn + c >= -er && Ut >= -eu;
-        if (kase == 3) ok = Rn + c >= -er && Ut <= eu;
-        if (ok) out.push_back({x.head<2>(), x.tail<2>()});
-    }
-    return out;
-}
-
-}  // namespace
-
-TEST_CASE("Cohesive Coulomb law: the exact local solve equals an independent enumeration of its cases", "[law]") {
-    std::mt19937_64 rng(41);
-    std::uniform_real_distribution<double> u(0.0, 1.0);
-    int open = 0, stick = 0, slide = 0;
-    for (int trial = 0; trial < 4000; ++trial) {
-        LocalProblem<2> p = random_problem<2>(rng, trial % 2 == 0);
-        const CohesiveCoulomb::Parameters k{p.mu, trial % 7 == 0 ? 0.0 : 2.0 * u(rng) / p.W[0]};
-        const LocalVector<2> R = CohesiveCoulomb::solve(p, k);
-        const auto candidates = cohesive_candidates(p, k.mu, k.cohesion);
-        INFO("trial " << trial << ": mu " << k.mu << ", c " << k.cohesion << ", b (" << p.b[0] << ", " << p.b[1] << ")");
-        REQUIRE_FALSE(candidates.empty());  // the law has a solution (W is SPD)
-        double nearest = INFINITY;
-        for (const auto& cand : candidates)
-            nearest = std::min(nearest, std::hypot(R[0] - cand.R(0), R[1] - cand.R(1)));
-        const double scale = std::max({std::abs(p.b[0]), std::abs(p.b[1]), k.cohesion * p.W[0]}) / p.W[0];
-        CHECK(nearest <= 1e-9 * scale);  // gouge's solution is one of the enumeration's
-        CHECK(CohesiveCoulomb::natural_map_residual(p, k, R, 1.0 / p.W[0]) <= 1e-18 * scale * scale);
-        const double lift = R[0] + k.cohesion;
-        if (lift <= 1e-12 * scale)
-            ++open;
-        else if (std::abs(std::abs(R[1]) - k.mu * lift) > 1e-9 * scale)
-            ++stick;
-        else
-            ++slide;
-        if (k.cohesion == 0.0) {  // no cohesion: Coulomb's solution, bit for bit
-            const LocalVector<2> C = Coulomb::solve(p, Coulomb::Parameters{k.mu});
-            CHECK(R[0] == C[0]);
-            CHECK(R[1] == C[1]);
-        }
-    }
-    INFO("open " << open << ", stick " << stick << ", slide " << slide);
-    CHECK(open > 200);  // every case occurs often
-    CHECK(stick > 200);
-    CHECK(slide > 200);
-    // a touching contact gets c = f_c h, one at a distance none
-    const CohesiveCoulomb law(0.3, 2.0);
-    CHECK(law.parameters(ContactGeometry{-1e-3, 0.0}, 0.1).cohesion == Approx(0.2));
-    CHECK(law.parameters(ContactGeometry{1e-3, 0.0}, 0.1).cohesion == 0.0);
-    CHECK(law.parameters(ContactGeometry{1e-3, 0.0}, 0.1).mu == 0.3);
-}

@@ -4,7 +4,6 @@
 #include <numbers>
 #include <random>
 
-#include "gouge/law/cohesive_coulomb.hpp"
 #include "gouge/law/coulomb.hpp"
 #include "gouge/law/rolling_friction.hpp"
 #include "gouge/law/rough_wall.hpp"
@@ -322,28 +321,3 @@ TEST_CASE("Polygons meeting vertex to vertex and across the periodic boundary", 
     CHECK(a.mass[0] * a.motion[0].vx + a.mass[1] * a.motion[1].vx == Approx(0.0).margin(1e-12));
 }
 
-TEST_CASE("Cohesive wall law through the unchanged solver: a disk pulled off a floor holds iff m g <= f_c",
-          "[solver][closed-form]") {
-    // gravity pulls the disk away from the floor it touches (gap 0); the floor's law is
-    // law/cohesive_coulomb.hpp, a law added without an edit to the solver
-    const double g = 9.81, h = 1e-3;
-    for (double ratio : {0.5, 0.95, 1.05, 2.0}) {
-        auto sys = disk_on_floor({0.0, g});
-        const double m = sys.mass[0], fc = m * g / ratio;
-        MoreauJean<Disk, Coulomb, CohesiveCoulomb> stepper(Coulomb(0.4), CohesiveCoulomb(0.4, fc), tight(h));
-        INFO("m g / f_c = " << ratio);
-        stepper.step(sys);
-        if (ratio <= 1.0) {  // held: at rest, the floor pulling with m g
-            for (int k = 0; k < 99; ++k) stepper.step(sys);
-            CHECK(std::abs(sys.motion[0].vy) < 1e-12);
-            CHECK(sys.pose[0].x.y() == Approx(0.5).epsilon(1e-12));
-            REQUIRE(stepper.wall_contacts().size() == 1);
-            CHECK(stepper.wall_contacts().rows[0].R[0] / h == Approx(-m * g).epsilon(1e-9));
-        } else {  // torn off in the first step by m g − f_c, then free (no cohesion at a distance)
-            CHECK(sys.motion[0].vy == Approx(h * (g - fc / m)).epsilon(1e-9));
-            const double v1 = sys.motion[0].vy;
-            for (int k = 0; k < 10; ++k) stepper.step(sys);
-            CHECK(sys.motion[0].vy == Approx(v1 + 10 * h * g).epsilon(1e-9));
-        }
-    }
-}

@@ -50,7 +50,7 @@
 
 namespace gouge {
 
-/// Moreau–Jean stepping of a System<S> with pair law PairLaw and wall law WallLaw.
+/// Moreau–Jean stepping of a `System<S>` with pair law `PairLaw` and wall law `WallLaw`.
 template <Shape S, ContactLaw PairLaw, ContactLaw WallLaw>
 class MoreauJean {
 public:
