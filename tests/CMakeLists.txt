@@ -65,6 +65,13 @@ if(TARGET gouge-rolling-work)
 endif()
 add_test(NAME package.consumer COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_BINARY_DIR}
          ${CMAKE_CURRENT_SOURCE_DIR}/consumer ${PROJECT_SOURCE_DIR}/README.md)
+# the Python module: pytest (Debian's python3-pytest) against the build's module and gouge-shear
+if(TARGET gouge_python AND TARGET gouge-shear)
+  add_test(NAME python.pytest COMMAND ${GOUGE_PYTHON_INTERPRETER} -m pytest -q -p no:cacheprovider
+           ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python.pytest PROPERTIES
+                       ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;GOUGE_SHEAR=$<TARGET_FILE:gouge-shear>")
+endif()
 # the API reference builds without a warning (scripts/apidoc fails on any)
 add_test(NAME docs.apidoc COMMAND ${CMAKE_COMMAND} -E env GOUGE_APIDOC_OUT=${CMAKE_CURRENT_BINARY_DIR}/apidoc
          ${PROJECT_SOURCE_DIR}/scripts/apidoc)

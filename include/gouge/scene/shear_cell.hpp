@@ -253,6 +253,10 @@ public:
     [[nodiscard]] double initial_overlap() const { return initial_overlap_; }
     /// Whether the compaction reached rest before its cap.
     [[nodiscard]] bool compacted() const { return compacted_; }
+    /// Whether start_shear() has been called (the shear's stepper exists).
+    [[nodiscard]] bool shearing() const { return stepper_.has_value(); }
+    /// Time since the start of the shear.
+    [[nodiscard]] double time() const { return time_; }
     /// Solid fraction now.
     [[nodiscard]] double solid_fraction() const { return particle_area_ / (width_ * thickness()); }
     /// The bodies.
