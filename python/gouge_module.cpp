@@ -4,7 +4,6 @@
 // and law are chosen at run time, as gouge-shear chooses them: disks with
 // Coulomb friction (mu_r = 0) or rolling friction (mu_r > 0), regular
 // polygons with Coulomb friction. docs/python.md shows the use.
-#include <pybind11/functional.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -19,7 +18,12 @@
 #include <gouge/gouge.hpp>
 #include <gouge/io/binary_archive.hpp>
 
+#include "common/polygon_sides.hpp"
+
 namespace py = pybind11;
+
+#define GOUGE_STRINGIFY_(...) #__VA_ARGS__
+#define GOUGE_STRINGIFY(...) GOUGE_STRINGIFY_(__VA_ARGS__)
 
 namespace {
 
@@ -67,8 +71,7 @@ public:
     virtual int compact() = 0;
     virtual void start_shear() = 0;
     virtual py::dict step(long steps) = 0;
-    virtual long shear_to(double strain, const std::function<bool(py::object)>& observer, long every,
-                          py::object self) = 0;
+    virtual long shear_to(double strain, const py::object& observer, long every, py::object self) = 0;
     [[nodiscard]] virtual double strain() const = 0;
     [[nodiscard]] virtual double time() const = 0;
     [[nodiscard]] virtual double dt() const = 0;
@@ -97,7 +100,8 @@ public:
 template <class S, class L>
 class TypedCell final : public AnyCell {
 public:
-    TypedCell(const gouge::ShearCellSettings& s, L law, std::string shape) : cell_(s, law), shape_(std::move(shape)) {}
+    TypedCell(const gouge::ShearCellSettings& s, L law, std::string shape, std::string identity)
+        : cell_(s, law), shape_(std::move(shape)), identity_(std::move(identity)) {}
 
     int compact() override {
         py::gil_scoped_release unlocked;
@@ -125,7 +129,7 @@ public:
         d["natural_map_error"] = c.report.natural_map_error;
         return d;
     }
-    long shear_to(double strain, const std::function<bool(py::object)>& observer, long every, py::object self) override {
+    long shear_to(double strain, const py::object& observer, long every, py::object self) override {
         require_shearing("shear_to");
         gouge::require(every >= 1, "shear_to: every must be at least 1");
         long steps = 0;
@@ -133,7 +137,10 @@ public:
         while (cell_.strain() < strain && go_on) {
             cell_.step();
             ++steps;
-            if (observer && steps % every == 0) go_on = observer(self);
+            if (!observer.is_none() && steps % every == 0) {
+                const py::object r = observer(self);
+                go_on = !(py::isinstance<py::bool_>(r) && !r.cast<bool>());  // only False stops (None goes on)
+            }
             if (steps % 64 == 0 && PyErr_CheckSignals() != 0) throw py::error_already_set();
         }
         return steps;
@@ -236,11 +243,16 @@ public:
     void save_checkpoint(const std::string& path) const override {
         require_shearing("save_checkpoint");
         gouge::ArchiveWriter w;
+        w.put(identity_);
         gouge::save_checkpoint(w, cell_);
         w.save(path, python_checkpoint_magic, python_checkpoint_version);
     }
     void load_checkpoint(const std::string& path) override {
         gouge::ArchiveReader r(path, python_checkpoint_magic, python_checkpoint_version);
+        std::string identity;
+        r.get(identity);
+        gouge::require(identity == identity_,
+                       fmt::format("{}: a checkpoint of a cell of {}, not of {}", path, identity, identity_));
         gouge::load_checkpoint(r, cell_);
     }
 
@@ -249,11 +261,12 @@ private:
         gouge::require(cell_.shearing(), fmt::format("{}: call start_shear() first", what));
     }
     static py::array readonly(py::array a) {
-        py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+        a.attr("setflags")(py::arg("write") = false);
         return a;
     }
     gouge::ShearCell<S, L> cell_;
     std::string shape_;
+    std::string identity_;  ///< shape, law and coefficients, checked when a checkpoint is loaded
 };
 
 template <int... N>
@@ -261,14 +274,15 @@ std::unique_ptr<AnyCell> make_polygon(const gouge::ShearCellSettings& s, int sid
                                       std::integer_sequence<int, N...>) {
     std::unique_ptr<AnyCell> out;
     ((sides == N ? (out = std::make_unique<TypedCell<gouge::RegularPolygon<N>, gouge::Coulomb>>(
-                        s, gouge::Coulomb(mu_s), fmt::format("polygon{}", N)),
+                        s, gouge::Coulomb(mu_s), fmt::format("polygon{}", N),
+                        fmt::format("polygon{} Coulomb mu_s={}", N, mu_s)),
                     true)
                  : false) ||
      ...);
     return out;
 }
 
-using PolygonSides = std::integer_sequence<int, 3, 4, 5, 6, 7, 8, 10, 12, 15, 20, 30, 60>;  // gouge-shear's
+using PolygonSides = std::integer_sequence<int, GOUGE_POLYGON_SIDES>;  // the programs' list
 
 std::unique_ptr<AnyCell> make_cell(const gouge::ShearCellSettings& s, const std::string& shape, int sides, double mu_s,
                                    double mu_r) {
@@ -276,17 +290,17 @@ std::unique_ptr<AnyCell> make_cell(const gouge::ShearCellSettings& s, const std:
     if (shape == "disk") {
         gouge::require(sides == 0, "ShearCell: sides is for shape='polygon'");
         if (mu_r > 0.0)
-            return std::make_unique<TypedCell<gouge::Disk, gouge::RollingFriction>>(s, gouge::RollingFriction(mu_s, mu_r),
-                                                                                   "disk");
+            return std::make_unique<TypedCell<gouge::Disk, gouge::RollingFriction>>(
+                s, gouge::RollingFriction(mu_s, mu_r), "disk", fmt::format("disk RollingFriction mu_s={} mu_r={}", mu_s, mu_r));
         gouge::require(mu_r == 0.0, "ShearCell: mu_r must be >= 0");
-        return std::make_unique<TypedCell<gouge::Disk, gouge::Coulomb>>(s, gouge::Coulomb(mu_s), "disk");
+        return std::make_unique<TypedCell<gouge::Disk, gouge::Coulomb>>(s, gouge::Coulomb(mu_s), "disk",
+                                                                         fmt::format("disk Coulomb mu_s={}", mu_s));
     }
     if (shape == "polygon") {
         gouge::require(mu_r == 0.0, "ShearCell: polygons take no rolling friction (mu_r = 0)");
         auto cell = make_polygon(s, sides, mu_s, PolygonSides{});
-        gouge::require(cell != nullptr, fmt::format("ShearCell: sides must be one of 3, 4, 5, 6, 7, 8, 10, 12, 15, 20, "
-                                                    "30, 60 (got {})",
-                                                    sides));
+        gouge::require(cell != nullptr,
+                       fmt::format("ShearCell: sides must be one of {} (got {})", GOUGE_STRINGIFY(GOUGE_POLYGON_SIDES), sides));
         return cell;
     }
     throw gouge::Error(fmt::format("ShearCell: shape must be 'disk' or 'polygon' (got '{}')", shape));
@@ -337,11 +351,12 @@ PYBIND11_MODULE(gouge, m) {
         .def("step", &AnyCell::step, py::arg("steps") = 1, "makes `steps` shear steps; returns the last one's report")
         .def(
             "shear_to",
-            [](py::object self, double strain, std::function<bool(py::object)> observer, long every) {
+            [](py::object self, double strain, py::object observer, long every) {
                 return self.cast<AnyCell&>().shear_to(strain, observer, every, self);
             },
-            py::arg("strain"), py::arg("observer") = nullptr, py::arg("every") = 1,
-            "shears to `strain`, calling observer(cell) every `every` steps (it returns False to stop); returns the steps")
+            py::arg("strain"), py::arg("observer") = py::none(), py::arg("every") = 1,
+            "shears to `strain`, calling observer(cell) every `every` steps (it returns False to stop; None or "
+            "anything else goes on); returns the steps")
         .def_property_readonly("strain", &AnyCell::strain)
         .def_property_readonly("time", &AnyCell::time)
         .def_property_readonly("dt", &AnyCell::dt)
@@ -353,7 +368,8 @@ PYBIND11_MODULE(gouge, m) {
         .def_property_readonly("particles", &AnyCell::particles)
         .def_property_readonly("shearing", &AnyCell::shearing)
         .def_property_readonly("shape", &AnyCell::shape)
-        .def_property_readonly("settings", &AnyCell::settings, py::return_value_policy::copy)
+        .def_property_readonly("settings", &AnyCell::settings, py::return_value_policy::copy,
+                               "a copy of the settings (fixed when the cell was made)")
         .def("state_hash", &AnyCell::state_hash, "the trajectory's hash, as gouge-shear's summary.json state_hash")
         .def_property_readonly(
             "positions", [](py::object self) { return self.cast<const AnyCell&>().positions(self); },
@@ -366,7 +382,8 @@ PYBIND11_MODULE(gouge, m) {
             "(N, 3) v_x, v_y, omega, a read-only view")
         .def_property_readonly("diameters", &AnyCell::diameters, "(N,) diameters (circumscribed, for polygons)")
         .def("contacts", &AnyCell::contacts,
-             "the last step's contact points: i, j, point, normal, force (on i), branch, gap, moment, wall")
+             "the last step's contact points: i, j, point (the centre of i after the step plus the lever found at "
+             "detection, in the predicted configuration), normal, force (on i), branch, gap, moment, wall")
         .def("measure", &AnyCell::measure, "stress (Love-Weber), p, q, q/p, nu, z, wall tractions, I")
         .def("anisotropy", &AnyCell::anisotropy, "the study's Fourier anisotropies a_c, a_n, a_t (and 'exact')")
         .def("normal_forces", &AnyCell::normal_forces, "normal force of each force-bearing pair")

@@ -73,7 +73,7 @@ if(TARGET gouge_python AND TARGET gouge-shear)
                        ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;GOUGE_SHEAR=$<TARGET_FILE:gouge-shear>")
 endif()
 # the API reference builds without a warning (scripts/apidoc fails on any)
-add_test(NAME docs.apidoc COMMAND ${CMAKE_COMMAND} -E env GOUGE_APIDOC_OUT=${CMAKE_CURRENT_BINARY_DIR}/apidoc
+add_test(NAME docs.apidoc COMMAND ${CMAKE_COMMAND} -E env GOUGE_APIDOC_OUT=${CMAKE_CURRENT_BINARY_DIR}/apidoc GOUGE_APIDOC_NO_SETUP=1
          ${PROJECT_SOURCE_DIR}/scripts/apidoc)
 add_test(NAME package.downstream COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/downstream/run.sh ${PROJECT_BINARY_DIR}
          ${PROJECT_SOURCE_DIR})

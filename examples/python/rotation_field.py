@@ -61,7 +61,7 @@ nax = np.concatenate([u for _, _, u, _ in snapshots])
 nay = np.concatenate([w for _, _, _, w in snapshots])
 qp = gouge.block_average(q_over_p)
 print(f"{len(snapshots)} snapshots over strain [{0.5 * s.strain}, {s.strain}]: q/p {qp['mean']:.3f} +- {qp['sem']:.3f}")
-print(f"rotation (w/gamma_dot + 1/2): mean {rot.mean():+.3f}, rms {rot.std():.3f}")
+print(f"rotation (w/gamma_dot + 1/2): mean {rot.mean():+.3f}, standard deviation {rot.std():.3f}")
 print(f"non-affine velocity / (gamma_dot d): rms {np.sqrt(np.mean(nax**2 + nay**2)):.3f}")
 
 x, r, ux, uy = snapshots[-1]

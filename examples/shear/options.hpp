@@ -12,6 +12,7 @@
 #include "gouge/scene/run_guard.hpp"
 #include "gouge/scene/shear_cell.hpp"
 #include "common/cli.hpp"
+#include "common/polygon_sides.hpp"
 
 namespace gouge_shear {
 
@@ -53,7 +54,7 @@ std::string shape_name() {
 
 // The polygon side counts gouge-shear is built for: a runtime n_s dispatches
 // once, in main, to a fully typed simulation.
-#define POLYGON_SIDES 3, 4, 5, 6, 7, 8, 10, 12, 15, 20, 30, 60
+#define POLYGON_SIDES GOUGE_POLYGON_SIDES
 
 inline bool polygon_sides_supported(int n) {
     for (int k : {POLYGON_SIDES})

@@ -7,3 +7,6 @@ target_link_libraries(consumer PRIVATE gouge::gouge)
 # the README's example program, extracted by run.sh
 add_executable(readme-example ${README_EXAMPLE})
 target_link_libraries(readme-example PRIVATE gouge::gouge)
+foreach(t consumer readme-example)
+  target_compile_options(${t} PRIVATE -Wall -Wextra -Wpedantic -Werror)
+endforeach()

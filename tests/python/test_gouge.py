@@ -89,6 +89,16 @@ def test_arrays_have_the_right_shapes_units_and_are_views():
     assert np.abs(c.velocities[:, 0]).max() < 2.0 * c.shear_rate * c.thickness
 
 
+def test_stresses_are_in_the_units_of_the_settings():
+    """The top wall carries the confining stress it is loaded with: sigma_yy of the wall ~ settings.pressure."""
+    for pressure in (1.0, 2.5):
+        c = sheared(small_settings(pressure=pressure))
+        m = c.measure()
+        assert m["wall_sigma_yy"] == pytest.approx(pressure, rel=0.05)
+        assert m["stress"][1, 1] == pytest.approx(pressure, rel=0.3)
+        assert m["p"] == pytest.approx(pressure, rel=0.3)
+
+
 def test_contacts_give_the_measured_stress():
     """Love-Weber from the exported arrays, sigma = (1/V) sum f (x) l, equals measure()['stress']:
     forces in sigma_n d units on body i, branch vectors in d, in the same frame."""
@@ -126,6 +136,14 @@ def test_checkpoint_resumes_the_same_trajectory(tmp_path):
     assert b.strain == pytest.approx(0.01, abs=2e-4)
     b.shear_to(0.02)
     assert b.state_hash() == a.state_hash()
+    v = b.velocities  # a view taken before a load stays valid (the state is restored in place)
+    b.load_checkpoint(str(tmp_path / "cell.bin"))
+    assert b.strain == pytest.approx(0.01, abs=2e-4) and np.isfinite(v).all() and v.shape == (60, 3)
+    other = gouge.ShearCell(s, mu_r=0.1)
+    other.compact()
+    other.start_shear()
+    with pytest.raises(gouge.Error, match="a checkpoint of a cell of disk Coulomb"):
+        other.load_checkpoint(str(tmp_path / "cell.bin"))
     (tmp_path / "bad.bin").write_bytes(b"not a checkpoint at all, really not")
     with pytest.raises(gouge.Error, match="wrong magic number"):
         b.load_checkpoint(str(tmp_path / "bad.bin"))
@@ -143,6 +161,9 @@ def test_observer_is_called_and_can_stop():
 
     steps = c.shear_to(1.0, observer, every=5)
     assert steps == 15 and len(seen) == 3
+    calls = []
+    steps = c.shear_to(c.strain + 0.001, lambda cell: calls.append(cell.strain))  # returns None: goes on
+    assert steps > 1 and len(calls) == steps
 
 
 def test_block_average():

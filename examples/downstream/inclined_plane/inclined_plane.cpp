@@ -118,7 +118,7 @@ void run_angle(const Options& o, const gouge::StepSettings& st, Cell c, double d
     Stepper s(gouge::Coulomb(o.mu_s), gouge::RoughWall{}, st);
     const int steps = static_cast<int>(std::lround(o.time / st.dt));
     const double bin = 1.0;  // profile bins of one d
-    std::vector<double> mom(200, 0.0), mass(200, 0.0), area(200, 0.0);
+    std::vector<double> mom, mass, area;  // per bin of height, grown to the layer's top
     std::vector<double> ratio;
     double iterations = 0.0, max_overlap = 0.0, top = 0.0;
     int samples = 0;
@@ -134,7 +134,7 @@ void run_angle(const Options& o, const gouge::StepSettings& st, Cell c, double d
         ratio.push_back(-f.x() / f.y());
         for (std::size_t i = 0; i < c.particle_count(); ++i) {
             const auto b = static_cast<std::size_t>(std::max(0.0, c.pose[i].x.y() / bin));
-            if (b >= mom.size()) continue;
+            if (b >= mom.size()) mom.resize(b + 1, 0.0), mass.resize(b + 1, 0.0), area.resize(b + 1, 0.0);
             mom[b] += c.mass[i] * c.motion[i].vx;
             mass[b] += c.mass[i];
             area[b] += c.shape[i].area();  // by centre: a grain counts in the bin of its centre

@@ -1,9 +1,10 @@
 #pragma once
 // A contact law written outside gouge: Coulomb friction with a capillary
-// cohesion of constant force f_c that acts up to a rupture distance δ (the
-// liquid bridge of wet grains, in the constant-force form of Richefeu, El
-// Youssoufi & Radjai, Phys. Rev. E 73, 051304, 2006, Sect. III; the cohesive
-// Signorini–Coulomb law of contact dynamics: Jean, CMAME 177, 1999, Sect. 6).
+// cohesion f_c that acts up to a rupture distance δ. It simplifies the liquid
+// bridge of Richefeu, El Youssoufi & Radjai (Phys. Rev. E 73, 051304, 2006),
+// whose force falls off exponentially with the gap from its value at contact,
+// to that contact value held constant up to δ; in the cohesive
+// Signorini–Coulomb form of contact dynamics (Jean, CMAME 177, 1999, Sect. 6).
 // 2 unknowns per contact. A contact whose gap is at most δ when its row is
 // built holds a bridge: it resists (or, apart, exerts) a tensile impulse up to
 // c = f_c h, and friction acts on the total normal impulse:

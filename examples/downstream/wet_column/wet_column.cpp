@@ -112,7 +112,7 @@ int main(int argc, char** argv) {
         st.nlgs.max_iterations = 4000;
         std::filesystem::create_directories(o.out);
         std::ofstream summary(o.out + "/summary.csv");
-        summary << "bond,height_over_initial,width_over_initial,kinetic_per_mass,iterations_per_step\n";
+        summary << "bond,height_over_initial,width_over_initial,translational_kinetic_per_mass,iterations_per_step\n";
         const Cell start = column(o, st);
         const Deposit initial = deposit_of(start);
         std::printf("column: %zu grains, %.2f d wide, %.2f d high\n", start.particle_count(), initial.width, initial.height);
@@ -127,7 +127,8 @@ int main(int argc, char** argv) {
             const Deposit d = deposit_of(c);
             summary << bo << ',' << d.height / initial.height << ',' << d.width / initial.width << ',' << d.kinetic
                     << ',' << iterations / steps << '\n';
-            std::printf("Bo %6.2f: height %.3f and width %.3f of the column's, kinetic energy %.1e m g d, %.0f it/step\n",
+            std::printf("Bo %6.2f: height %.3f and width %.3f of the column's, translational kinetic energy per mass %.1e g d, "
+                        "%.0f it/step\n",
                         bo, d.height / initial.height, d.width / initial.width, d.kinetic, iterations / steps);
             std::fflush(stdout);
             char name[64];

@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <vector>
 
+#include <algorithm>
+
 #include "gouge/core/error.hpp"
 #include "gouge/scene/shear_cell.hpp"
 
@@ -52,8 +54,8 @@ void load_checkpoint(Archive& a, ShearCell<S, L>& cell) {
     a.get(wall);
     require(motion.size() == sys.motion.size() && wall.size() == sys.wall.size(),
             "checkpoint: the number of bodies differs");
-    sys.motion = std::move(motion);
-    sys.wall = std::move(wall);
+    std::copy(motion.begin(), motion.end(), sys.motion.begin());  // in place: views of the arrays stay valid
+    std::copy(wall.begin(), wall.end(), sys.wall.begin());
     if (sys.lees_edwards) {
         LeesEdwards& le = *sys.lees_edwards;
         a.get(le.height), a.get(le.shift), a.get(le.displacement);
