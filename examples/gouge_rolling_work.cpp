@@ -56,7 +56,7 @@ int roll(const Options& o, const S& shape, double theta0, WallLaw wall_law, doub
     while (x < perimeter) {
         stepper.step(sys);
         double fx = 0.0;
-        for (const auto& r : stepper.wall_contacts().rows) fx += (r.nx * r.R[0] - r.ny * r.R[1]) / st.dt;
+        for (const auto& r : stepper.wall_contacts().rows) fx += gouge::contact_force(r, st.dt).x();
         const double T = -fx;  // what the driver applies against the contact's horizontal force
         const double dx = std::min(o.velocity * st.dt, perimeter - x);
         work += std::max(T, 0.0) * dx;

@@ -44,12 +44,10 @@ void append_contacts(const Group& g, const System& sys, double h, bool wall, Con
         const auto& r = g.rows[c];
         out.i.push_back(r.i);
         out.j.push_back(r.j);
-        // the lever of i from the row's cross products: r × n and r · n = r × t (t = (−n_y, n_x))
-        const double lx = r.cross_n_i * r.ny + r.cross_t_i * r.nx, ly = r.cross_t_i * r.ny - r.cross_n_i * r.nx;
-        const auto& xi = sys.pose[r.i].x;
-        out.point.insert(out.point.end(), {xi.x() + lx, xi.y() + ly});
+        const gouge::Vec2 point = sys.pose[r.i].x + gouge::lever_i(r), f = gouge::contact_force(r, h);
+        out.point.insert(out.point.end(), {point.x(), point.y()});
         out.normal.insert(out.normal.end(), {r.nx, r.ny});
-        out.force.insert(out.force.end(), {(r.nx * r.R[0] - r.ny * r.R[1]) / h, (r.ny * r.R[0] + r.nx * r.R[1]) / h});
+        out.force.insert(out.force.end(), {f.x(), f.y()});
         out.branch.insert(out.branch.end(), {g.branch[c].x(), g.branch[c].y()});
         out.gap.push_back(g.gap[c]);
         out.moment.push_back(Group::dofs == 3 ? r.R[Group::dofs - 1] / h : 0.0);
@@ -134,16 +132,15 @@ public:
         gouge::require(every >= 1, "shear_to: every must be at least 1");
         long steps = 0;
         bool go_on = true;
-        while (cell_.strain() < strain && go_on) {
-            cell_.step();
+        auto call_observer = [&](const gouge::CellSample&, const auto&) {
             ++steps;
             if (!observer.is_none() && steps % every == 0) {
                 const py::object r = observer(self);
                 go_on = !(py::isinstance<py::bool_>(r) && !r.cast<bool>());  // only False stops (None goes on)
             }
             if (steps % 64 == 0 && PyErr_CheckSignals() != 0) throw py::error_already_set();
-        }
-        return steps;
+        };
+        return cell_.shear_to(strain, [&] { return go_on; }, call_observer);
     }
     double strain() const override { return cell_.strain(); }
     double time() const override { return cell_.time(); }
@@ -397,10 +394,11 @@ PYBIND11_MODULE(gouge, m) {
         .def(
             "add_forces",
             [](gouge::ForcePdf& pdf, const std::vector<double>& fn) {
+                std::vector<gouge::PairForce> forces(fn.size());
                 double sum = 0.0;
-                for (double f : fn) sum += f;
+                for (std::size_t k = 0; k < fn.size(); ++k) sum += (forces[k].fn = fn[k]);
                 gouge::require(!fn.empty() && sum > 0.0, "ForcePdf.add_forces: need positive normal forces");
-                for (double f : fn) pdf.add_normalised(f * static_cast<double>(fn.size()) / sum);
+                pdf.add(forces);  // each over their mean
             },
             py::arg("normal_forces"), "adds one state's normal forces (e.g. cell.normal_forces()), each over their mean")
         .def("__len__", &gouge::ForcePdf::size)

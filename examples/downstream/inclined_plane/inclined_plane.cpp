@@ -70,10 +70,7 @@ Motion motion_of(const Cell& c) {
 /// The base's reaction on the grains (forces = impulses / h): (F_x, F_y).
 gouge::Vec2 base_reaction(const Stepper& s) {
     gouge::Vec2 f(0.0, 0.0);
-    for (const auto& r : s.wall_contacts().rows) {
-        f.x() += (r.nx * r.R[0] - r.ny * r.R[1]) / s.settings().dt;
-        f.y() += (r.ny * r.R[0] + r.nx * r.R[1]) / s.settings().dt;
-    }
+    for (const auto& r : s.wall_contacts().rows) f += gouge::contact_force(r, s.settings().dt);
     return f;
 }
 

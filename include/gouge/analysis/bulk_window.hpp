@@ -85,10 +85,9 @@ template <ContactLaw... L>
     Tensor2 s;
     auto add = [&](const auto& g) {
         for (const auto& r : g.rows) {
-            const double fx = (r.nx * r.R[0] - r.ny * r.R[1]) / h;
-            const double fy = (r.ny * r.R[0] + r.nx * r.R[1]) / h;
-            if (r.i < inside.size() && inside[r.i]) detail::add_love_term(s, fx, fy, lever_i(r));
-            if (r.j < inside.size() && inside[r.j]) detail::add_love_term(s, -fx, -fy, lever_j(r));
+            const Vec2 f = contact_force(r, h);
+            if (r.i < inside.size() && inside[r.i]) detail::add_love_term(s, f.x(), f.y(), lever_i(r));
+            if (r.j < inside.size() && inside[r.j]) detail::add_love_term(s, -f.x(), -f.y(), lever_j(r));
         }
     };
     (add(groups), ...);

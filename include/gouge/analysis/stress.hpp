@@ -29,14 +29,12 @@ struct StressInvariants {
 template <ContactLaw L>
 void add_force_moments(const ContactGroup<L>& g, double h, Tensor2& sum) {
     for (std::size_t c = 0; c < g.size(); ++c) {
-        const auto& r = g.rows[c];
-        const double fx = (r.nx * r.R[0] - r.ny * r.R[1]) / h;
-        const double fy = (r.ny * r.R[0] + r.nx * r.R[1]) / h;
+        const Vec2 f = contact_force(g.rows[c], h);
         const Vec2& l = g.branch[c];
-        sum.xx += fx * l.x();
-        sum.xy += fx * l.y();
-        sum.yx += fy * l.x();
-        sum.yy += fy * l.y();
+        sum.xx += f.x() * l.x();
+        sum.xy += f.x() * l.y();
+        sum.yx += f.y() * l.x();
+        sum.yy += f.y() * l.y();
     }
 }
 

@@ -41,8 +41,9 @@ template <class Cell>
     const std::uint32_t top = cell.lees_edwards() ? sys.lees_edwards->body : sys.wall_body(1);
     double fx = 0.0, fy = 0.0;
     auto add_force = [&](const auto& r) {
-        fx += (r.nx * r.R[0] - r.ny * r.R[1]) / dt;
-        fy += (r.ny * r.R[0] + r.nx * r.R[1]) / dt;
+        const Vec2 f = contact_force(r, dt);
+        fx += f.x();
+        fy += f.y();
     };
     for (const auto& r : walls.rows)
         if (r.j == top) add_force(r);

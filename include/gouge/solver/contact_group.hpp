@@ -35,6 +35,13 @@ struct ContactRow {
     LocalVector<D> R{};           ///< impulses (r_n, r_t[, m])
 };
 
+/// The force of a row's impulses on body i, f = (r_n n + r_t t) / h with
+/// t = (−n_y, n_x), in the global frame (−f on body j).
+template <int D, class P>
+[[nodiscard]] Vec2 contact_force(const ContactRow<D, P>& r, double h) {
+    return Vec2{(r.nx * r.R[0] - r.ny * r.R[1]) / h, (r.ny * r.R[0] + r.nx * r.R[1]) / h};
+}
+
 /// Stable identity of a contact across steps: bodies and feature.
 [[nodiscard]] inline std::uint64_t contact_key(std::uint32_t i, std::uint32_t j, std::uint32_t feature) {
     return (static_cast<std::uint64_t>(i) << 40) | (static_cast<std::uint64_t>(j) << 16) |
