@@ -53,9 +53,10 @@ benchmark::Counter per_item(double items) {
 
 /// A compacted 1000-disk cell sheared to strain 0.02 (the base of every packing here).
 template <class Law>
-gouge::ShearCell<gouge::Disk, Law> sheared_cell(Law law) {
+gouge::ShearCell<gouge::Disk, Law> sheared_cell(Law law, bool lees_edwards = false) {
     gouge::ShearCellSettings s;
     s.particles = 1000;
+    s.lees_edwards = lees_edwards;
     s.compaction_tolerance = 1e-3;
     s.compaction_max_steps = 4000;
     gouge::ShearCell<gouge::Disk, Law> cell(s, law);
@@ -70,6 +71,11 @@ const DiskCell& disk_cell() {
 }
 const RollingCell& rolling_cell() {
     static const RollingCell cell = sheared_cell(gouge::RollingFriction(0.4, 0.1));
+    return cell;
+}
+
+const RollingCell& rolling_lees_edwards_cell() {
+    static const RollingCell cell = sheared_cell(gouge::RollingFriction(0.4, 0.1), true);
     return cell;
 }
 
@@ -208,6 +214,32 @@ void sweeps(benchmark::State& state, const Cell& (*cell_of)(), int threads) {
     state.counters["s_per_contact"] = per_item(contacts * ns.max_iterations);
 }
 
+/// One NLGS sweep per contact of a Lees–Edwards cell, its rows across the
+/// sliding boundary included: in contact order (threads 0), or on the strips.
+void lees_edwards_sweeps(benchmark::State& state, int threads) {
+    const RollingCell& cell = rolling_lees_edwards_cell();
+    const auto& sys = cell.system();
+    const auto& all = cell.stepper().pair_contacts();  // the images appended last
+    auto across = cell.stepper().image_contacts();
+    gouge::ContactGroup<gouge::RollingFriction> inside, walls;
+    inside.rows.assign(all.rows.begin(), all.rows.end() - static_cast<std::ptrdiff_t>(across.size()));
+    gouge::ImageContacts<gouge::RollingFriction> images{across, sys.lees_edwards->body};
+    gouge::NlgsSettings ns;
+    ns.tolerance = 1e-300;  // never converges: every call makes exactly max_iterations sweeps
+    ns.max_iterations = 100;
+    auto m = sys.motion;
+    if (threads == 0) {
+        for (auto _ : state) (void)gouge::nlgs(std::span<gouge::BodyMotion>(m), ns, inside, walls, images);
+    } else {
+        const int strips = gouge::strip_count(sys.box.width, cell.settings().d_max + cell.settings().alert);
+        const auto sched = gouge::strip_schedule(strips, std::span<const gouge::Pose>(sys.pose),
+                                                 std::span<const gouge::BodyMotion>(sys.motion), sys.box, inside, walls);
+        for (auto _ : state)
+            (void)gouge::strip_nlgs(sched, threads, std::span<gouge::BodyMotion>(m), ns, images, inside, walls);
+    }
+    state.counters["s_per_contact"] = per_item(static_cast<double>(all.size()) * ns.max_iterations);
+}
+
 /// A full step of k tiled cells, with memory per particle.
 void step_of_tiled_cell(benchmark::State& state, int k, int threads) {
     const DiskCell& base = disk_cell();
@@ -266,6 +298,8 @@ void register_all(long max_particles) {
             ->UseRealTime();
         RegisterBenchmark(fmt::format("sweep/disk-rolling/{}", how).c_str(), sweeps<RollingCell>, &rolling_cell,
                           threads)
+            ->UseRealTime();
+        RegisterBenchmark(fmt::format("sweep/disk-rolling-lees-edwards/{}", how).c_str(), lees_edwards_sweeps, threads)
             ->UseRealTime();
     }
     for (int k : {1, 3, 10, 30, 100}) {

@@ -75,6 +75,7 @@ public:
     [[nodiscard]] virtual double dt() const = 0;
     [[nodiscard]] virtual double width() const = 0;
     [[nodiscard]] virtual double thickness() const = 0;
+    [[nodiscard]] virtual double lees_edwards_shift() const = 0;
     [[nodiscard]] virtual double solid_fraction() const = 0;
     [[nodiscard]] virtual double shear_rate() const = 0;
     [[nodiscard]] virtual double mean_diameter() const = 0;
@@ -147,6 +148,10 @@ public:
     double dt() const override { return cell_.dt(); }
     double width() const override { return cell_.width(); }
     double thickness() const override { return cell_.thickness(); }
+    double lees_edwards_shift() const override {
+        const auto& le = cell_.system().lees_edwards;
+        return le ? le->shift : 0.0;
+    }
     double solid_fraction() const override { return cell_.solid_fraction(); }
     double shear_rate() const override { return cell_.shear_rate(); }
     double mean_diameter() const override { return cell_.mean_diameter(); }
@@ -359,6 +364,8 @@ PYBIND11_MODULE(gouge, m) {
         .def_property_readonly("dt", &AnyCell::dt)
         .def_property_readonly("width", &AnyCell::width)
         .def_property_readonly("thickness", &AnyCell::thickness)
+        .def_property_readonly("lees_edwards_shift", &AnyCell::lees_edwards_shift,
+                               "x offset in [0, width) of the images above a Lees-Edwards cell (0 in the wall cell)")
         .def_property_readonly("solid_fraction", &AnyCell::solid_fraction)
         .def_property_readonly("shear_rate", &AnyCell::shear_rate)
         .def_property_readonly("mean_diameter", &AnyCell::mean_diameter)

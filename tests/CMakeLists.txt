@@ -22,7 +22,8 @@ target_link_libraries(gouge-tests PRIVATE gouge::gouge gouge_project_options Cat
 target_include_directories(gouge-tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})  # support/
 target_compile_definitions(gouge-tests PRIVATE GOUGE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 # OpenMP threads that outnumber the cores (ctest -j runs tests side by side) sleep at barriers at once
-catch_discover_tests(gouge-tests PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=passive")
+# -w NoTests: a name ctest cannot pass to Catch (a ";" splits it) fails instead of running nothing
+catch_discover_tests(gouge-tests EXTRA_ARGS -w NoTests PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=passive")
 
 if(TARGET gouge-shear)
   add_test(NAME cli.bad_options COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/test_cli.sh $<TARGET_FILE:gouge-shear>)

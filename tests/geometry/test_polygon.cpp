@@ -127,7 +127,7 @@ TEST_CASE("Polygon narrow phase agrees with Boost.Geometry", "[collide][polygon]
                   << t.side_side << ", beyond alert " << t.beyond);
 }
 
-TEST_CASE("Polygon areas agree with Boost.Geometry; inertia closed forms", "[shape][polygon]") {
+TEST_CASE("Polygon areas agree with Boost.Geometry and inertia with closed forms", "[shape][polygon]") {
     const Pose p{{0.3, -0.2}, 0.7};
     auto check = [&](auto shape) {
         CHECK(shape.area() == Approx(bg::area(to_boost(shape, p))).epsilon(1e-12));

@@ -4,15 +4,19 @@
 // velocity profile.
 #include <catch2/catch.hpp>
 
-#include <numeric>
 #include <limits>
+#include <memory>
+#include <numeric>
 #include <random>
 
 #include "gouge/analysis/height_profiles.hpp"
 #include "gouge/analysis/steady_state.hpp"
+#include "gouge/core/hash.hpp"
 #include "gouge/scene/packing.hpp"
 #include "gouge/scene/cell_measures.hpp"
 #include "gouge/scene/shear_cell.hpp"
+#include "gouge/scene/state_hash.hpp"
+#include "gouge/solver/parallel_nlgs.hpp"
 
 using namespace gouge;
 
@@ -205,4 +209,78 @@ TEST_CASE("Lees-Edwards cell: sigma_yy held at sigma_n, sigma_xy = the traction 
     // counterpart is the harmonic mean of its ν(t) = A / (L H(t)).
     const double inverse_sum = std::accumulate(nu.begin(), nu.end(), 0.0, [](double a, double x) { return a + 1.0 / x; });
     CHECK(syy2 / n == Approx(static_cast<double>(nu.size()) / inverse_sum).epsilon(1e-9));
+}
+
+TEST_CASE("Lees-Edwards cell on strips: rows across the boundary swept after them and the same bits on 1 and 2 threads", "[scene][lees-edwards][parallel]") {
+    ShearCellSettings s;
+    s.particles = 300;
+    s.seed = 3;
+    s.lees_edwards = true;
+    auto shear = [&](int threads, double strain) {
+        ShearCellSettings t = s;
+        t.threads = threads;
+        t.strain = strain;
+        auto cell = std::make_unique<ShearCell<Disk, Coulomb>>(t, Coulomb(0.4));
+        cell->compact();
+        cell->start_shear();
+        cell->shear_to(t.strain, [] { return true; });
+        return cell;
+    };
+    const auto one = shear(1, 0.02), two = shear(2, 0.02);
+    CHECK(state_hash(one->system()) == state_hash(two->system()));
+    // the cell is wide enough for strips, and it has rows across its sliding boundary
+    const auto& sys = one->system();
+    const auto& step = one->stepper();
+    REQUIRE(strip_count(sys.box.width, 2.0 * 1.2 + 0.02) >= 4);
+    REQUIRE(step.image_contacts().size() > 0);
+    // from the free velocities of the same state, the strip sweep and the sweep in contact
+    // order each solve the step's problem (a frictional one need not have a unique solution):
+    // both converge, their natural-map errors are of the tolerance's order, and the normal
+    // impulse across the boundary (the height's load, which holds sigma_yy) agrees to 1 %
+    const auto& pairs = step.pair_contacts();
+    ContactGroup<Coulomb> inside, across = step.image_contacts();
+    for (std::size_t k = 0; k < pairs.size() - across.size(); ++k) inside.rows.push_back(pairs.rows[k]);
+    ContactGroup<Coulomb> walls;
+    const StripSchedule sched = strip_schedule(strip_count(sys.box.width, 2.0 * 1.2 + 0.02), std::span<const Pose>(sys.pose),
+                                               std::span<const BodyMotion>(sys.motion), sys.box, inside, walls);
+    REQUIRE(sched.usable());
+    NlgsSettings ns;
+    ns.tolerance = 2e-5;  // the finest of docs/accuracy.md
+    ns.max_iterations = 20000;
+    const std::uint32_t height = sys.lees_edwards->body;
+    auto solve = [&](bool on_strips, int threads) {
+        auto p = inside;
+        auto a = across;
+        auto w = walls;
+        auto m = sys.motion;
+        // back to the free velocities: every impulse taken out, the solve starts from zero
+        auto minus = [](LocalVector<2> r) { return LocalVector<2>{-r[0], -r[1]}; };
+        for (auto& row : p.rows) {
+            detail::apply_impulse(row, minus(row.R), m[row.i], m[row.j]);
+            row.R = {};
+        }
+        for (auto& row : a.rows) {
+            detail::apply_image_impulse(row, minus(row.R), m[row.i], m[row.j], m[height]);
+            row.R = {};
+        }
+        ImageContacts<Coulomb> images{a, height};
+        const NlgsResult r = on_strips ? strip_nlgs(sched, threads, std::span<BodyMotion>(m), ns, images, p, w)
+                                       : nlgs(std::span<BodyMotion>(m), ns, p, w, images);
+        CHECK(r.converged);
+        const double error = natural_map_error(std::span<const BodyMotion>(m), p, w, images);
+        double normal = 0.0;
+        for (const auto& row : a.rows) normal += row.R[0];
+        return std::make_tuple(normal, error, r.iterations,
+                               fnv1a(m.data(), m.size() * sizeof(BodyMotion), fnv1a_basis));
+    };
+    const auto [n1, e1, i1, h1] = solve(true, 1);
+    const auto [n2, e2, i2, h2] = solve(true, 2);
+    const auto [n0, e0, i0, h0] = solve(false, 1);
+    CHECK(h1 == h2);
+    CHECK(i1 == i2);
+    INFO("normal impulse across the boundary: strips " << n1 << ", contact order " << n0 << "; natural-map error "
+                                                        << e1 << ", " << e0 << "; iterations " << i1 << ", " << i0);
+    CHECK(e1 < 1e-4);
+    CHECK(e0 < 1e-4);
+    CHECK(n1 == Approx(n0).epsilon(0.01));
 }

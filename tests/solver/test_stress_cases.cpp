@@ -172,7 +172,7 @@ TEST_CASE("A jammed packing sheared fast: the run either converges or the guard 
     }
 }
 
-TEST_CASE("Strip NLGS: the blocks partition the contacts; 1 and 2 threads give the same bits", "[solver][parallel]") {
+TEST_CASE("Strip NLGS: the blocks partition the contacts and 1 and 2 threads give the same bits", "[solver][parallel]") {
     // a sheared cell's contacts, scheduled on the strips its width allows
     ShearCellSettings s;
     s.particles = 300;

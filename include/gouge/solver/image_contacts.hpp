@@ -19,6 +19,7 @@ namespace gouge {
 /// A group of rows across the sliding boundary and the body of the cell's height.
 template <ContactLaw L>
 struct ImageContacts {
+    using law_type = L;      ///< the contact law
     ContactGroup<L>& group;  ///< rows whose body j is seen through its image above
     std::uint32_t height;    ///< the height's body in the motion array
     /// Number of contacts.

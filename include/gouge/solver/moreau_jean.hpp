@@ -233,16 +233,15 @@ private:
     // Stage 5: NLGS (nlgs.hpp) to tolerance or cap, swept on the strips of
     // strip_schedule.hpp when the cell is wide enough (on settings_.threads
     // threads, parallel_nlgs.hpp: the same bits for any thread count); a
-    // Lees–Edwards cell's in contact order (the strips do not wrap in y yet).
+    // Lees–Edwards cell's rows across its sliding boundary, which all load
+    // its height, after the strips on one thread.
     void solve(System<S>& sys, StepReport& rep) {
         const std::span<BodyMotion> motion(sys.motion);
-        if (const LeesEdwards* le = lees_edwards(sys)) {
-            ImageContacts<PairLaw> images{images_, le->body};
-            rep.solve = nlgs(motion, settings_.nlgs, pairs_, walls_, images);
-            return;
-        }
+        const LeesEdwards* le = lees_edwards(sys);
+        ImageContacts<PairLaw> images{images_, le ? le->body : 0};
         if (settings_.nlgs.conjugate_gradient) {  // NNCG: serial, in contact order
-            rep.solve = nlgs(motion, settings_.nlgs, pairs_, walls_);
+            rep.solve = le ? nlgs(motion, settings_.nlgs, pairs_, walls_, images)
+                           : nlgs(motion, settings_.nlgs, pairs_, walls_);
             return;
         }
         double reach = 0.0;
@@ -250,6 +249,12 @@ private:
         const int strips = settings_.strips ? strip_count(sys.box.width, 2.0 * reach + settings_.alert) : 0;
         const StripSchedule sched = strip_schedule(strips, std::span<const Pose>(predicted_),
                                                    std::span<const BodyMotion>(sys.motion), sys.box, pairs_, walls_);
+        if (le) {
+            rep.solve = sched.usable()
+                            ? strip_nlgs(sched, settings_.threads, motion, settings_.nlgs, images, pairs_, walls_)
+                            : nlgs(motion, settings_.nlgs, pairs_, walls_, images);
+            return;
+        }
         rep.solve = sched.usable() ? strip_nlgs(sched, settings_.threads, motion, settings_.nlgs, pairs_, walls_)
                                    : nlgs(motion, settings_.nlgs, pairs_, walls_);
     }

@@ -8,7 +8,9 @@
 //
 // One iteration, forward: phase 0, barrier, phase 1, barrier, phase 2,
 // barrier, the serial contacts (thread 0), barrier; backward sweeps run the
-// phases, their blocks and every list in reverse. Thread t of T sweeps the
+// phases, their blocks and every list in reverse. A Lees–Edwards cell's
+// contacts across its sliding boundary (image_contacts.hpp) all load the
+// cell's height, one body: they are swept after the serial list, on thread 0. Thread t of T sweeps the
 // blocks [t B / T, (t + 1) B / T) of a phase of B blocks (a static partition).
 // Threads wait at the barriers as OpenMP's runtime makes them (GCC's libgomp
 // spins briefly, then sleeps; it spins less when threads outnumber the
@@ -24,6 +26,8 @@
 #endif
 
 #include "gouge/core/error.hpp"
+#include "gouge/law/coulomb.hpp"
+#include "gouge/solver/image_contacts.hpp"
 #include "gouge/solver/nlgs.hpp"
 #include "gouge/solver/strip_schedule.hpp"
 
@@ -57,25 +61,22 @@ inline std::pair<std::size_t, std::size_t> block_share(std::size_t n, int t, int
 
 }  // namespace detail
 
-/// NLGS over the groups with the strip schedule, on `threads` OpenMP threads
-/// (at most one per block of the widest phase; 1: on the caller's thread).
-///
-/// Memory layout (what makes it scale): the bodies' velocities are gathered
-/// into strip order, each strip's block padded apart from the next, and each
-/// block's contacts are copied into rows of their own, so that no two blocks
-/// share a cache line inside a phase; a fixed wall (never written) has a copy
-/// per block of phase 0. The impulses and velocities are scattered back at the
-/// end. The whole solve is one parallel region: per iteration, three barriers
-/// (four with serial contacts) and no system call. The per-block norms are
-/// double-buffered so that every thread evaluates the stopping test itself
-/// from the same sums.
-template <ContactLaw... L>
-NlgsResult strip_nlgs(const StripSchedule& sched, int threads, std::span<BodyMotion> motion, const NlgsSettings& s,
-                      ContactGroup<L>&... groups) {
+namespace detail {
+/// No contacts across a sliding boundary (a cell with walls).
+struct NoImages {
+    using law_type = Coulomb;
+};
+
+template <class Images, ContactLaw... L>
+NlgsResult strip_nlgs_impl(const StripSchedule& sched, int threads, std::span<BodyMotion> motion,
+                           const NlgsSettings& s, Images* images, ContactGroup<L>&... groups) {
     require(sched.usable(), "strip NLGS: the schedule has no strips");
     require(threads >= 1, "strip NLGS: need at least one thread");
+    constexpr bool with_images = !std::is_same_v<Images, NoImages>;
     NlgsResult res;
-    const std::size_t contacts = (groups.size() + ... + std::size_t{0});
+    std::size_t image_count = 0;
+    if constexpr (with_images) image_count = images->size();
+    const std::size_t contacts = (groups.size() + ... + std::size_t{0}) + image_count;
     if (contacts == 0) {
         res.converged = true;
         return res;
@@ -140,10 +141,25 @@ NlgsResult strip_nlgs(const StripSchedule& sched, int threads, std::span<BodyMot
     };
     detail::forward_each(build, groups...);
 
-    bool has_serial = false;
+    // the image rows, remapped, with the height's slot: swept after the serial rows
+    using ImageLaw = typename Images::law_type;
+    ContactGroup<ImageLaw> image_rows;
+    std::uint32_t height_slot = 0;
+    if constexpr (with_images) {
+        height_slot = slot[images->height];
+        image_rows.rows.reserve(image_count);
+        for (auto r : images->group.rows) {
+            r.i = slot_of(r.i, 0);
+            r.j = slot_of(r.j, 0);
+            image_rows.rows.push_back(r);
+        }
+    }
+    const std::size_t image_block = serial_block + 1;  // the image rows' sums
+
+    bool has_serial = image_count > 0;
     for (const auto& list : sched.serial) has_serial = has_serial || !list.empty();
-    std::vector<detail::NormSums> sums[2] = {std::vector<detail::NormSums>(serial_block + 1),
-                                             std::vector<detail::NormSums>(serial_block + 1)};
+    std::vector<detail::NormSums> sums[2] = {std::vector<detail::NormSums>(image_block + 1),
+                                             std::vector<detail::NormSums>(image_block + 1)};
     // one thread's sweep over flat block `blk`, into that block's sums
     auto sweep_block = [&](std::size_t blk, bool forward, std::vector<detail::NormSums>& out) {
         detail::NormSums mine;
@@ -157,6 +173,14 @@ NlgsResult strip_nlgs(const StripSchedule& sched, int threads, std::span<BodyMot
         else
             detail::reverse_each(one, groups...);
         out[blk] = mine;
+    };
+    auto sweep_images = [&](bool forward, std::vector<detail::NormSums>& out) {
+        detail::NormSums mine;
+        if constexpr (with_images) {
+            ImageContacts<ImageLaw> local_images{image_rows, height_slot};
+            sweep(local_images, lm, forward, mine);
+        }
+        out[image_block] = mine;
     };
     auto one_thread = [&](int t, int team) {  // team: the threads OpenMP gave (at most T)
         NlgsResult mine;
@@ -180,10 +204,16 @@ NlgsResult strip_nlgs(const StripSchedule& sched, int threads, std::span<BodyMot
                     sweep_phase(p, true, out);
                     if (p < 2 || has_serial) barrier();
                 }
-                if (has_serial && t == 0) sweep_block(serial_block, true, out);
+                if (has_serial && t == 0) {
+                    sweep_block(serial_block, true, out);
+                    sweep_images(true, out);
+                }
             } else {
                 if (has_serial) {
-                    if (t == 0) sweep_block(serial_block, false, out);
+                    if (t == 0) {
+                        sweep_images(false, out);
+                        sweep_block(serial_block, false, out);
+                    }
                     barrier();
                 }
                 for (int p = StripSchedule::phases - 1; p >= 0; --p) {
@@ -231,8 +261,37 @@ NlgsResult strip_nlgs(const StripSchedule& sched, int threads, std::span<BodyMot
         put_back(sched.serial[I], std::get<I>(block_rows)[serial_block]);
     };
     detail::forward_each(scatter, groups...);
+    if constexpr (with_images)
+        for (std::size_t k = 0; k < image_count; ++k) images->group.rows[k].R = image_rows.rows[k].R;
     for (std::size_t b = 0; b < motion.size(); ++b) motion[b] = local[slot[b]];
     return res;
+}
+}  // namespace detail
+
+/// NLGS over the groups with the strip schedule, on `threads` OpenMP threads
+/// (at most one per block of the widest phase; 1: on the caller's thread).
+///
+/// Memory layout (what makes it scale): the bodies' velocities are gathered
+/// into strip order, each strip's block padded apart from the next, and each
+/// block's contacts are copied into rows of their own, so that no two blocks
+/// share a cache line inside a phase; a fixed wall (never written) has a copy
+/// per block of phase 0. The impulses and velocities are scattered back at the
+/// end. The whole solve is one parallel region: per iteration, three barriers
+/// (four with serial contacts) and no system call. The per-block norms are
+/// double-buffered so that every thread evaluates the stopping test itself
+/// from the same sums.
+template <ContactLaw... L>
+NlgsResult strip_nlgs(const StripSchedule& sched, int threads, std::span<BodyMotion> motion, const NlgsSettings& s,
+                      ContactGroup<L>&... groups) {
+    return detail::strip_nlgs_impl<detail::NoImages>(sched, threads, motion, s, nullptr, groups...);
+}
+
+/// The same with a Lees–Edwards cell's rows across its sliding boundary,
+/// swept after the serial rows on thread 0 (they share the height's body).
+template <ContactLaw IL, ContactLaw... L>
+NlgsResult strip_nlgs(const StripSchedule& sched, int threads, std::span<BodyMotion> motion, const NlgsSettings& s,
+                      ImageContacts<IL> images, ContactGroup<L>&... groups) {
+    return detail::strip_nlgs_impl(sched, threads, motion, s, &images, groups...);
 }
 
 }  // namespace gouge
