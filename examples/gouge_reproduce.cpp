@@ -475,9 +475,6 @@ int main(int argc, char** argv) {
     std::vector<Case> cases;
     try {
         if (o.out.empty()) throw gouge_cli::UsageError("--out: the output directory must not be empty");
-        if (o.cell == "lees-edwards" && o.threads > 1)
-            throw gouge_cli::UsageError("--threads: the Lees-Edwards cell solves on one thread; run more at a time with "
-                                    "--jobs instead");
         if (o.list && o.collect_only) throw gouge_cli::UsageError("--list and --collect exclude each other");
         if (o.shear_exe.empty()) o.shear_exe = default_shear_exe(argv[0]).string();
         o.shear_exe = fs::absolute(o.shear_exe).string();

@@ -51,7 +51,7 @@ if(TARGET gouge-shear)
   add_test(NAME physics.bands COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/physics_bands.sh $<TARGET_FILE:gouge-shear>
            ${CMAKE_CURRENT_SOURCE_DIR}/data/physics_bands.json ${CMAKE_CURRENT_BINARY_DIR}/physics-bands)
   add_test(NAME cli.small_run_lees_edwards COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gouge-shear>
-           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/small-run-lees-edwards "-DARGS=--cell;lees-edwards;--mu-r;0.1"
+           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/small-run-lees-edwards "-DARGS=--cell;lees-edwards;--mu-r;0.1;--threads;2"
            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/small_run.cmake)
   add_test(NAME cli.small_run_lees_edwards_polygons COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gouge-shear>
            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/small-run-lees-edwards-polygons

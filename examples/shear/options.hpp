@@ -139,9 +139,6 @@ inline void finish_options(CLI::App& app, Options& o) {
     if (c.conjugate_gradient && o.threads > 1)
         throw UsageError(fmt::format("--threads {}: --conjugate-gradient solves on one thread; run it with --threads 1",
                                      o.threads));
-    if (o.cell_kind == "lees-edwards" && o.threads > 1)
-        throw UsageError(fmt::format("--threads {}: the Lees-Edwards cell solves on one thread (the NLGS "
-                                            "strips do not wrap in y yet); run it with --threads 1", o.threads));
     if (!o.fc2d_at.empty()) {
         if (o.cell_kind == "lees-edwards")
             throw UsageError("--fc2d-at: the Lees-Edwards cell's contacts across its boundary involve the "

@@ -34,7 +34,6 @@ printf 'particles=abc\n' > "$work/malformed.toml"
 expect_error "particles: 'abc' is not a number" --config "$work/malformed.toml"
 expect_error "tol: 'abc' is not a number" --tol abc
 expect_error "no rolling unknown" --fc2d-at 3 --mu-r 0.1
-expect_error "Lees-Edwards cell solves on one thread" --cell lees-edwards --threads 2
 expect_error "bulk-margin 30 leaves no bulk window" --particles 100 --bulk-margin 30
 "$exe" --help | grep -q -- "--mu-r" || { echo "FAIL: --help lists no --mu-r"; fail=1; }
 

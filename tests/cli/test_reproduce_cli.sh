@@ -16,7 +16,6 @@ expect_error "no runs" --mu-r "" --sides ""
 expect_error "seeds" --seeds 0
 expect_error "particles" --particles 1
 expect_error "exclude each other" --list --collect
-expect_error "Lees-Edwards cell solves on one thread" --cell lees-edwards --threads 2
 expect_error "is not an executable" --gouge-shear /nonexistent/gouge-shear
 expect_error "not expected: --frobnicate" --frobnicate
 expect_error "threads" --threads 0
