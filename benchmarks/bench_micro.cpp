@@ -234,6 +234,10 @@ void lees_edwards_sweeps(benchmark::State& state, int threads) {
         const int strips = gouge::strip_count(sys.box.width, cell.settings().d_max + cell.settings().alert);
         const auto sched = gouge::strip_schedule(strips, std::span<const gouge::Pose>(sys.pose),
                                                  std::span<const gouge::BodyMotion>(sys.motion), sys.box, inside, walls);
+        if (!sched.usable()) {
+            state.SkipWithError("the cell is too narrow for the strips");
+            return;
+        }
         for (auto _ : state)
             (void)gouge::strip_nlgs(sched, threads, std::span<gouge::BodyMotion>(m), ns, images, inside, walls);
     }

@@ -68,6 +68,7 @@ public:
     virtual ~AnyCell() = default;
     virtual int compact() = 0;
     virtual void start_shear() = 0;
+    virtual void set_conjugate_gradient(bool on) = 0;
     virtual py::dict step(long steps) = 0;
     virtual long shear_to(double strain, const py::object& observer, long every, py::object self) = 0;
     [[nodiscard]] virtual double strain() const = 0;
@@ -242,6 +243,7 @@ public:
         const auto n = static_cast<py::ssize_t>(f.size());
         return to_array(std::move(f), {n});
     }
+    void set_conjugate_gradient(bool on) override { cell_.set_conjugate_gradient(on); }
     void save_checkpoint(const std::string& path) const override {
         require_shearing("save_checkpoint");
         gouge::ArchiveWriter w;
@@ -391,6 +393,8 @@ PYBIND11_MODULE(gouge, m) {
         .def("measure", &AnyCell::measure, "stress (Love-Weber), p, q, q/p, nu, z, wall tractions, I")
         .def("anisotropy", &AnyCell::anisotropy, "the study's Fourier anisotropies a_c, a_n, a_t (and 'exact')")
         .def("normal_forces", &AnyCell::normal_forces, "normal force of each force-bearing pair")
+        .def("set_conjugate_gradient", &AnyCell::set_conjugate_gradient, py::arg("on"),
+             "NNCG acceleration of the shear's NLGS on or off (after start_shear; the compaction is unchanged)")
         .def("save_checkpoint", &AnyCell::save_checkpoint, py::arg("path"))
         .def("load_checkpoint", &AnyCell::load_checkpoint, py::arg("path"));
 

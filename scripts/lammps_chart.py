@@ -19,6 +19,11 @@ REFERENCE = {0.0: dict(q_over_p=(0.28413, 0.00849), solid_fraction=(0.82419, 0.0
              0.1: dict(q_over_p=(0.46775, 0.00701), solid_fraction=(0.79808, 0.00121))}
 
 
+def cost(r):
+    """CPU seconds per unit strain where recorded (robust to a shared machine), else wall seconds."""
+    return float(r["cpu_seconds_per_strain"]) if r.get("cpu_seconds_per_strain") else float(r["seconds_per_strain"])
+
+
 def front(points):
     """The Pareto front of (cost, error) points: sorted by cost, each less in error than all cheaper."""
     out, best = [], math.inf
@@ -38,13 +43,14 @@ def main():
     rows = list(csv.DictReader(open(args.csv)))
     if args.md:
         with open(args.md, "w") as f:
-            f.write("| μ_r | code | setting | s per unit strain | q/p | ν | σ_yy | mean overlap / d | largest / d | q/p, ν from the reference (SE) |\n")
+            f.write("| μ_r | code | setting | s per unit strain (wall, CPU) | q/p | ν | σ_yy | mean overlap / d | largest / d | q/p, ν from the reference (SE) |\n")
             f.write("|---|---|---|---:|---|---|---:|---:|---:|---|\n")
-            for r in sorted(rows, key=lambda r: (float(r["mu_r"]), r["code"], float(r["seconds_per_strain"]))):
+            for r in sorted(rows, key=lambda r: (float(r["mu_r"]), r["code"], cost(r))):
                 ref = REFERENCE[float(r["mu_r"])]
                 d = [abs(float(r[k]) - ref[k][0]) / math.hypot(float(r[k + "_sem"]), ref[k][1])
                      for k in ("q_over_p", "solid_fraction")]
-                f.write(f"| {float(r['mu_r']):g} | {r['code']} | {r['knob']} | {float(r['seconds_per_strain']):.1f} | "
+                f.write(f"| {float(r['mu_r']):g} | {r['code']} | {r['knob']} | {float(r['seconds_per_strain']):.1f}, "
+                        f"{(format(float(r['cpu_seconds_per_strain']), '.1f') if r.get('cpu_seconds_per_strain') else '–')} | "
                         f"{float(r['q_over_p']):.3f} ± {float(r['q_over_p_sem']):.3f} | "
                         f"{float(r['solid_fraction']):.4f} ± {float(r['solid_fraction_sem']):.4f} | "
                         f"{float(r['sigma_yy']):.3f} | {float(r['mean_overlap']):.1e} | {float(r['max_overlap']):.1e} | "
@@ -62,13 +68,13 @@ def main():
         series = {}
         for r in rows:
             mu_r = float(r["mu_r"])
-            cost = float(r["seconds_per_strain"])
+            c = cost(r)
             if key.endswith("overlap"):
                 err = float(r[key])
             else:
                 ref, ref_se = REFERENCE[mu_r][key]
                 err = abs(float(r[key]) - ref) / math.hypot(float(r[key + "_sem"]), ref_se)
-            series.setdefault((r["code"], mu_r), []).append((cost, err, r["knob"]))
+            series.setdefault((r["code"], mu_r), []).append((c, err, r["knob"]))
         for (code, mu_r), pts in sorted(series.items()):
             ax.scatter([p[0] for p in pts], [p[1] for p in pts], marker=markers[code], color=colours[mu_r],
                        facecolors="none" if code == "lammps" else colours[mu_r],
@@ -84,7 +90,7 @@ def main():
                 ax.axhline(0.01, color="grey", lw=0.6, ls=":")
         else:
             ax.axhline(1.0, color="grey", lw=0.6, ls=":")
-        ax.set_xlabel("wall seconds per unit strain (one core)")
+        ax.set_xlabel("CPU seconds per unit strain (one core; wall seconds where CPU was not recorded)")
         ax.set_ylabel(label)
     axes[0].legend(fontsize=7)
     fig.suptitle("1000 disks, Lees-Edwards cell, I = 1e-3: gouge (NSCD) against LAMMPS (soft DEM)")

@@ -6,11 +6,15 @@ a wall-free Lees-Edwards cell at constant sigma_yy = p and inertial number I,
 on one core, to the same strain, and both are measured by the same code over
 the second half of the strain: q/p and nu (with block-averaging standard
 errors, Flyvbjerg & Petersen 1989, gouge.block_average), the overlaps of
-touching pairs recomputed from snapshots of the positions, and the wall time of
-the shear alone (preparation, analysis and output excluded).
+touching pairs recomputed from snapshots of the positions, and the wall and CPU
+time of the shear alone (preparation, analysis and output excluded). gouge's
+compaction is the same for every setting (tolerance 1.666e-4, no NNCG), so every
+run starts from the same packing.
 
 LAMMPS's model (written from its documentation, pair_style granular):
-  normal    hooke k_n (default 2000 p d / d), damping tsuji at restitution e_n;
+  normal    hooke k_n (default 2000 p d / d), damping tsuji with e = 0.1 (Tsuji's
+            alpha(e) is fitted for Hertz: on a linear spring it gives a
+            restitution of 0.19);
   tangent   linear_history k_t = k_n / 2, x_gamma_t = 0.5, mu_s;
   rolling   sds k_r = k_t, gamma_r, mu_roll (with mu_r > 0): LAMMPS bounds the
             rolling torque by mu_roll R_eff F_n, gouge by mu_r |l| f_n (l the
@@ -24,7 +28,9 @@ LAMMPS's model (written from its documentation, pair_style granular):
   masses    density 1 per unit area (set density/disc), disc inertia (fix
             nve/sphere disc), as gouge's.
 The stress is the virial of the contact forces (compute pressure NULL virial),
-Love-Weber's sum as gouge measures it.
+Love-Weber's sum as gouge measures it. LAMMPS's strain is the tilt's own sum
+of dxy / ly (fix deform's erate scales the tilt with the height at the fix's
+definition, which the dilation then outgrows).
 """
 import argparse
 import csv
@@ -99,10 +105,12 @@ def make_cell(gouge, args, mu_r, strain_per_step, tol, conjugate_gradient=False)
     s.tolerance = tol
     s.inertial_number = args.inertial_number
     s.threads = 1
-    s.conjugate_gradient = conjugate_gradient
+    s.compaction_tolerance = 1.666e-4  # the same packing whatever the shear's tolerance
     cell = gouge.ShearCell(s, "disk", 0, args.mu_s, mu_r)
     cell.compact()
     cell.start_shear()
+    if conjugate_gradient:
+        cell.set_conjugate_gradient(True)
     return cell
 
 
@@ -112,13 +120,13 @@ def run_gouge(gouge, args, mu_r, strain_per_step, tol, conjugate_gradient):
     qp, nu, syy, ov_all, ov_max = [], [], [], [], 0.0
     radius = 0.5 * np.asarray(cell.diameters)
     iterations = []
-    observer_seconds = 0.0
+    observer_seconds = observer_cpu = 0.0
     every = max(1, int(round(args.snapshot_strain / strain_per_step)))
     steps = 0
 
     def observe(c):
-        nonlocal observer_seconds, ov_max, steps
-        t0 = time.perf_counter()
+        nonlocal observer_seconds, observer_cpu, ov_max, steps
+        t0, c0 = time.perf_counter(), time.process_time()
         steps += 1
         if c.strain >= half:
             m = c.measure()
@@ -130,18 +138,21 @@ def run_gouge(gouge, args, mu_r, strain_per_step, tol, conjugate_gradient):
                 ov_all.append(ov)
                 ov_max = max(ov_max, float(ov.max()) if len(ov) else 0.0)
         observer_seconds += time.perf_counter() - t0
+        observer_cpu += time.process_time() - c0
         return True
 
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.process_time()
     cell.shear_to(args.strain, observe, 1)
     seconds = time.perf_counter() - t0 - observer_seconds
+    cpu_seconds = time.process_time() - c0 - observer_cpu
     ov = np.concatenate(ov_all)
     q, q_se = mean_sem(gouge, qp)
     n, n_se = mean_sem(gouge, nu)
     return dict(code="gouge", mu_r=mu_r, knob=f"dgamma={strain_per_step:g} tol={tol:g}" + (" nncg" if conjugate_gradient else ""), seconds=seconds,
                 sigma_yy=abs(float(np.mean(syy))),
-                seconds_per_strain=seconds / args.strain, q_over_p=q, q_over_p_sem=q_se, solid_fraction=n,
-                solid_fraction_sem=n_se, mean_overlap=float(ov.mean()), max_overlap=ov_max,
+                seconds_per_strain=seconds / cell.strain, cpu_seconds=cpu_seconds,
+                cpu_seconds_per_strain=cpu_seconds / cell.strain, strain=cell.strain, q_over_p=q, q_over_p_sem=q_se,
+                solid_fraction=n, solid_fraction_sem=n_se, mean_overlap=float(ov.mean()), max_overlap=ov_max,
                 steps=round(args.strain / strain_per_step))
 
 
@@ -243,6 +254,7 @@ def run_lammps(gouge, args, mu_r, kn_over_p, n_c, workdir):
     log = open(os.path.join(workdir, "log.lammps")).read()
     shear_log = log.split("gouge-compare: shear", 1)[1]
     loops = [float(x) for x in re.findall(r"Loop time of ([0-9.eE+-]+) on", shear_log)]
+    cpu_share = [float(x) / 100.0 for x in re.findall(r"([0-9.]+)% CPU use", shear_log)]
     rows = []
     for block in re.findall(r"^\s*Step\s+Time.*?\n(.*?)^Loop time", shear_log, flags=re.S | re.M):
         for line in block.strip().splitlines():
@@ -250,8 +262,12 @@ def run_lammps(gouge, args, mu_r, kn_over_p, n_c, workdir):
             if len(parts) == 8 and re.match(r"^-?\d", parts[0]):
                 rows.append([float(x) for x in parts])
     rows = np.array(rows)
-    strain = (rows[:, 0] - args.load_steps) * dt * shear_rate  # steps since the shear began
-    keep = strain >= 0.5 * args.strain
+    # the strain: the sum of the tilt's increments over the height (a flip changes xy by lx)
+    lx, ly, xy = rows[:, 5], rows[:, 6], rows[:, 7]
+    dxy = np.diff(xy)
+    dxy -= lx[1:] * np.round(dxy / lx[1:])
+    strain = np.concatenate([[0.0], np.cumsum(dxy / (0.5 * (ly[1:] + ly[:-1])))])
+    keep = strain >= 0.5 * strain[-1]
     # the virial is compressive-positive (LAMMPS's pressure); q/p is sign-free
     qp = stress_measures(rows[keep, 2], rows[keep, 3], rows[keep, 4])
     area = math.pi * np.sum(radius ** 2)
@@ -262,10 +278,13 @@ def run_lammps(gouge, args, mu_r, kn_over_p, n_c, workdir):
     q, q_se = mean_sem(gouge, qp)
     n, n_se = mean_sem(gouge, nu)
     seconds = sum(loops)
+    cpu_seconds = sum(l * c for l, c in zip(loops, cpu_share))
     return dict(code="lammps", mu_r=mu_r, knob=f"kn={kn_over_p:g}p dt=t_c/{n_c:g}", seconds=seconds,
                 sigma_yy=float(np.mean(rows[keep, 3])),
-                seconds_per_strain=seconds / args.strain, q_over_p=q, q_over_p_sem=q_se, solid_fraction=n,
-                solid_fraction_sem=n_se, mean_overlap=float(ov.mean()), max_overlap=ov_max, steps=steps_total)
+                seconds_per_strain=seconds / strain[-1], cpu_seconds=cpu_seconds,
+                cpu_seconds_per_strain=cpu_seconds / strain[-1], strain=float(strain[-1]), q_over_p=q,
+                q_over_p_sem=q_se, solid_fraction=n, solid_fraction_sem=n_se, mean_overlap=float(ov.mean()),
+                max_overlap=ov_max, steps=steps_total)
 
 
 def main():
@@ -306,7 +325,7 @@ def main():
     os.makedirs(args.out, exist_ok=True)
     results = []
     fields = ["commit", "machine", "code", "mu_r", "knob", "particles", "strain", "steps", "seconds",
-              "seconds_per_strain", "sigma_yy", "q_over_p", "q_over_p_sem", "solid_fraction", "solid_fraction_sem",
+              "seconds_per_strain", "cpu_seconds", "cpu_seconds_per_strain", "sigma_yy", "q_over_p", "q_over_p_sem", "solid_fraction", "solid_fraction_sem",
               "mean_overlap", "max_overlap"]
     new_file = args.csv and not os.path.exists(args.csv)
     out_csv = open(args.csv, "a", newline="") if args.csv else None
@@ -333,9 +352,10 @@ def main():
                 r = run_lammps(gouge, args, mu_r, a, b, os.path.join(args.out, f"lammps_mur{mu_r:g}_{knob.replace(':', '_')}"))
             else:
                 r = run_gouge(gouge, args, mu_r, a, b, cg)
-            r.update(commit=args.commit, machine=args.machine, particles=args.particles, strain=args.strain)
+            r.update(commit=args.commit, machine=args.machine, particles=args.particles)
             results.append(r)
-            print(f"  {r['seconds']:.1f} s ({r['seconds_per_strain']:.1f} s per unit strain), "
+            print(f"  {r['seconds']:.1f} s ({r['seconds_per_strain']:.1f} s per unit strain; CPU "
+                  f"{r['cpu_seconds_per_strain']:.1f} s), strain {r['strain']:.4f}, "
                   f"q/p {r['q_over_p']:.4f} +- {r['q_over_p_sem']:.4f}, nu {r['solid_fraction']:.4f} +- "
                   f"{r['solid_fraction_sem']:.4f}, sigma_yy {r['sigma_yy']:.3f}, overlap mean {r['mean_overlap']:.2e} max {r['max_overlap']:.2e} d",
                   flush=True)

@@ -184,3 +184,21 @@ def test_force_pdf_is_normalised_and_fitted():
     assert fit["beta"] > 0.0
     with pytest.raises(gouge.Error, match="positive normal forces"):
         pdf.add_forces([])
+
+
+def test_conjugate_gradient_switched_on_after_start_shear():
+    s = small_settings(lees_edwards=True)
+    c = gouge.ShearCell(s)
+    with pytest.raises(gouge.Error, match="set_conjugate_gradient needs start_shear first"):
+        c.set_conjugate_gradient(True)
+    c.compact()
+    c.start_shear()
+    plain = gouge.ShearCell(s)
+    plain.compact()
+    plain.start_shear()
+    assert plain.state_hash() == c.state_hash()  # the same packing: the compaction is not touched
+    c.set_conjugate_gradient(True)
+    fast, slow = c.step(5), plain.step(5)
+    assert c.state_hash() != plain.state_hash()  # another solver, another trajectory
+    assert fast["converged"] and slow["converged"]
+    assert abs(c.measure()["solid_fraction"] - plain.measure()["solid_fraction"]) < 0.01

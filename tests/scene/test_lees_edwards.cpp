@@ -236,7 +236,7 @@ TEST_CASE("Lees-Edwards cell on strips: rows across the boundary swept after the
     // from the free velocities of the same state, the strip sweep and the sweep in contact
     // order each solve the step's problem (a frictional one need not have a unique solution):
     // both converge, their natural-map errors are of the tolerance's order, and the normal
-    // impulse across the boundary (the height's load, which holds sigma_yy) agrees to 1 %
+    // impulse across the boundary (the height's load, which holds sigma_yy) agrees to 0.2 %
     const auto& pairs = step.pair_contacts();
     ContactGroup<Coulomb> inside, across = step.image_contacts();
     for (std::size_t k = 0; k < pairs.size() - across.size(); ++k) inside.rows.push_back(pairs.rows[k]);
@@ -282,5 +282,5 @@ TEST_CASE("Lees-Edwards cell on strips: rows across the boundary swept after the
                                                         << e1 << ", " << e0 << "; iterations " << i1 << ", " << i0);
     CHECK(e1 < 1e-4);
     CHECK(e0 < 1e-4);
-    CHECK(n1 == Approx(n0).epsilon(0.01));
+    CHECK(n1 == Approx(n0).epsilon(0.002));  // 0.11 % apart here
 }
