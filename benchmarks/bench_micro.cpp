@@ -185,21 +185,19 @@ void local_solves(benchmark::State& state, const Group& g, const std::vector<gou
     state.counters["s_per_solve"] = per_item(static_cast<double>(problems.size()));
 }
 
-/// One NLGS sweep per contact: in contact order (threads 0), or on the
-/// strips of the cell's schedule with T threads.
-template <class Cell>
-void sweeps(benchmark::State& state, const Cell& (*cell_of)(), int threads) {
-    const Cell& cell = cell_of();
+/// Times 100 NLGS sweeps from a cell's state over its pairs and walls (and a
+/// Lees–Edwards cell's rows across its sliding boundary, `images`): in contact
+/// order (threads 0), or on the strips of the cell's schedule with T threads.
+template <class Cell, class P, class W, class... Images>
+void time_sweeps(benchmark::State& state, const Cell& cell, int threads, P& pairs, W& walls, Images... images) {
     const auto& sys = cell.system();
-    auto pairs = cell.stepper().pair_contacts();
-    auto walls = cell.stepper().wall_contacts();
-    const double contacts = static_cast<double>(pairs.size() + walls.size());
+    const double contacts = static_cast<double>(pairs.size() + walls.size() + (images.size() + ... + std::size_t{0}));
     gouge::NlgsSettings ns;
     ns.tolerance = 1e-300;  // never converges: every call makes exactly max_iterations sweeps
     ns.max_iterations = 100;
     auto m = sys.motion;
     if (threads == 0) {
-        for (auto _ : state) (void)gouge::nlgs(std::span<gouge::BodyMotion>(m), ns, pairs, walls);
+        for (auto _ : state) (void)gouge::nlgs(std::span<gouge::BodyMotion>(m), ns, pairs, walls, images...);
     } else {
         const int strips = gouge::strip_count(sys.box.width, cell.settings().d_max + cell.settings().alert);
         const auto sched = gouge::strip_schedule(strips, std::span<const gouge::Pose>(sys.pose),
@@ -209,39 +207,30 @@ void sweeps(benchmark::State& state, const Cell& (*cell_of)(), int threads) {
             return;
         }
         for (auto _ : state)
-            (void)gouge::strip_nlgs(sched, threads, std::span<gouge::BodyMotion>(m), ns, pairs, walls);
+            (void)gouge::strip_nlgs(sched, threads, std::span<gouge::BodyMotion>(m), ns, images..., pairs, walls);
     }
     state.counters["s_per_contact"] = per_item(contacts * ns.max_iterations);
 }
 
+/// One NLGS sweep per contact of a wall cell.
+template <class Cell>
+void sweeps(benchmark::State& state, const Cell& (*cell_of)(), int threads) {
+    const Cell& cell = cell_of();
+    auto pairs = cell.stepper().pair_contacts();
+    auto walls = cell.stepper().wall_contacts();
+    time_sweeps(state, cell, threads, pairs, walls);
+}
+
 /// One NLGS sweep per contact of a Lees–Edwards cell, its rows across the
-/// sliding boundary included: in contact order (threads 0), or on the strips.
+/// sliding boundary included.
 void lees_edwards_sweeps(benchmark::State& state, int threads) {
     const RollingCell& cell = rolling_lees_edwards_cell();
-    const auto& sys = cell.system();
     const auto& all = cell.stepper().pair_contacts();  // the images appended last
     auto across = cell.stepper().image_contacts();
     gouge::ContactGroup<gouge::RollingFriction> inside, walls;
     inside.rows.assign(all.rows.begin(), all.rows.end() - static_cast<std::ptrdiff_t>(across.size()));
-    gouge::ImageContacts<gouge::RollingFriction> images{across, sys.lees_edwards->body};
-    gouge::NlgsSettings ns;
-    ns.tolerance = 1e-300;  // never converges: every call makes exactly max_iterations sweeps
-    ns.max_iterations = 100;
-    auto m = sys.motion;
-    if (threads == 0) {
-        for (auto _ : state) (void)gouge::nlgs(std::span<gouge::BodyMotion>(m), ns, inside, walls, images);
-    } else {
-        const int strips = gouge::strip_count(sys.box.width, cell.settings().d_max + cell.settings().alert);
-        const auto sched = gouge::strip_schedule(strips, std::span<const gouge::Pose>(sys.pose),
-                                                 std::span<const gouge::BodyMotion>(sys.motion), sys.box, inside, walls);
-        if (!sched.usable()) {
-            state.SkipWithError("the cell is too narrow for the strips");
-            return;
-        }
-        for (auto _ : state)
-            (void)gouge::strip_nlgs(sched, threads, std::span<gouge::BodyMotion>(m), ns, images, inside, walls);
-    }
-    state.counters["s_per_contact"] = per_item(static_cast<double>(all.size()) * ns.max_iterations);
+    time_sweeps(state, cell, threads, inside, walls,
+                gouge::ImageContacts<gouge::RollingFriction>{across, cell.system().lees_edwards->body});
 }
 
 /// A full step of k tiled cells, with memory per particle.

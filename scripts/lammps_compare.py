@@ -84,7 +84,7 @@ def snapshot_overlaps(path):
     return out
 
 
-def stress_measures(sxx, syy, sxy):
+def q_over_p_of(sxx, syy, sxy):
     p = 0.5 * (sxx + syy)
     q = np.sqrt((0.5 * (sxx - syy)) ** 2 + sxy ** 2)
     return q / p
@@ -119,7 +119,6 @@ def run_gouge(gouge, args, mu_r, strain_per_step, tol, conjugate_gradient):
     half = 0.5 * args.strain
     qp, nu, syy, ov_all, ov_max = [], [], [], [], 0.0
     radius = 0.5 * np.asarray(cell.diameters)
-    iterations = []
     observer_seconds = observer_cpu = 0.0
     every = max(1, int(round(args.snapshot_strain / strain_per_step)))
     steps = 0
@@ -167,10 +166,14 @@ def write_lammps_data(path, cell, types, radius):
             f.write(f"{k + 1} {types[k] + 1} {2.0 * radius[k]!r} 1.0 {x % cell.width!r} {y % cell.thickness!r} 0.0\n")
 
 
-def lammps_input(args, mu_r, kn, n_c, radius, types, class_radius, shear_rate, data, dump_every):
+def time_step(radius, kn, n_c):
+    """t_c / n_c, t_c = pi sqrt(m_eff / k_n) of the two smallest disks (density 1 per unit area)."""
     m_min = math.pi * np.sort(radius)[:2] ** 2
     m_eff = m_min[0] * m_min[1] / (m_min[0] + m_min[1])
-    dt = math.pi * math.sqrt(m_eff / kn) / n_c
+    return math.pi * math.sqrt(m_eff / kn) / n_c
+
+
+def lammps_input(args, mu_r, kn, dt, class_radius, shear_rate, data, dump_every):
     kt = 0.5 * kn
     gain = dt / (args.servo_time * 0.5 * kn / args.pressure)
     time_total = args.strain / shear_rate
@@ -224,24 +227,24 @@ def lammps_input(args, mu_r, kn, n_c, radius, types, class_radius, shear_rate, d
         "dump_modify snap sort id format float %.10g",
         f"run {steps_total - steps_half}",
     ]
-    return "\n".join(lines) + "\n", dt, steps_total
+    return "\n".join(lines) + "\n", steps_total
 
 
-def run_lammps(gouge, args, mu_r, kn_over_p, n_c, workdir):
+def run_lammps(gouge, args, mu_r, kn_over_p, n_c, workdir, packings):
     os.makedirs(workdir, exist_ok=True)
-    cell = make_cell(gouge, args, mu_r, 2e-4, 1.666e-4)
+    if mu_r not in packings:  # one compaction per material: every LAMMPS setting starts from it
+        packings[mu_r] = make_cell(gouge, args, mu_r, 2e-4, 1.666e-4)
+    cell = packings[mu_r]
     radius = 0.5 * np.asarray(cell.diameters)
     edges = np.quantile(radius, np.linspace(0, 1, args.size_classes + 1))
     types = np.clip(np.searchsorted(edges, radius, side="right") - 1, 0, args.size_classes - 1)
     class_radius = [float(radius[types == c].mean()) if np.any(types == c) else float(edges[c]) for c in range(args.size_classes)]
     shear_rate = cell.shear_rate
     kn = kn_over_p * args.pressure
-    dump_every_strain = args.snapshot_strain
-    dt_guess = math.pi * math.sqrt(0.5 * math.pi * np.sort(radius)[0] ** 2 / kn) / n_c
-    dump_every = max(1, int(round(dump_every_strain / shear_rate / dt_guess)))
+    dt = time_step(radius, kn, n_c)
+    dump_every = max(1, int(round(args.snapshot_strain / shear_rate / dt)))
     write_lammps_data(os.path.join(workdir, "packing.data"), cell, types, radius)
-    text, dt, steps_total = lammps_input(args, mu_r, kn, n_c, radius, types, class_radius, shear_rate, "packing.data",
-                                         dump_every)
+    text, steps_total = lammps_input(args, mu_r, kn, dt, class_radius, shear_rate, "packing.data", dump_every)
     with open(os.path.join(workdir, "in.shear"), "w") as f:
         f.write(text)
     for old in ("snapshots.txt", "log.lammps"):
@@ -269,7 +272,7 @@ def run_lammps(gouge, args, mu_r, kn_over_p, n_c, workdir):
     strain = np.concatenate([[0.0], np.cumsum(dxy / (0.5 * (ly[1:] + ly[:-1])))])
     keep = strain >= 0.5 * strain[-1]
     # the virial is compressive-positive (LAMMPS's pressure); q/p is sign-free
-    qp = stress_measures(rows[keep, 2], rows[keep, 3], rows[keep, 4])
+    qp = q_over_p_of(rows[keep, 2], rows[keep, 3], rows[keep, 4])
     area = math.pi * np.sum(radius ** 2)
     nu = area / (rows[keep, 5] * rows[keep, 6])
     ov_all = snapshot_overlaps(os.path.join(workdir, "snapshots.txt"))
@@ -345,11 +348,12 @@ def main():
             if not (a > 0.0 and b > 0.0):
                 sys.exit(f"lammps_compare: {code} setting '{knob}': A and B must be positive")
             jobs.append((code, knob, a, b, len(parts) == 3))
+    packings = {}  # mu_r -> the compacted cell LAMMPS's runs start from
     for mu_r in args.mu_r:
         for code, knob, a, b, cg in jobs:
             print(f"lammps_compare: mu_r {mu_r:g}, {code} {knob} ...", flush=True)
             if code == "lammps":
-                r = run_lammps(gouge, args, mu_r, a, b, os.path.join(args.out, f"lammps_mur{mu_r:g}_{knob.replace(':', '_')}"))
+                r = run_lammps(gouge, args, mu_r, a, b, os.path.join(args.out, f"lammps_mur{mu_r:g}_{knob.replace(':', '_')}"), packings)
             else:
                 r = run_gouge(gouge, args, mu_r, a, b, cg)
             r.update(commit=args.commit, machine=args.machine, particles=args.particles)
