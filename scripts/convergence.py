@@ -14,6 +14,7 @@ For each material, one parameter is varied at a time about the defaults
   theta            0.5, 0.75, 1                 at 2e-4 and at 5e-5
   beta             0, 0.05, 0.2
   tolerance        1e-3, 1.666e-4, 2e-5
+  step and tolerance together  (1e-4, 1e-3), (5e-5, 1e-3), (1e-4, 5e-4)
 The solver's cap is 4000 iterations and a run is not stopped when it sits at
 the cap (a tolerance out of reach is a point of the study, not a failure).
 Every run reads its bulk measures and their standard errors (block
@@ -60,6 +61,9 @@ def grid():
         runs.append(dict(DEFAULT, beta=beta))
     for tol in [1e-3, 2e-5]:
         runs.append(dict(DEFAULT, tol=tol))
+    # the two levers together (issue 13): a smaller step with a looser solve
+    for step, tol in [(1e-4, 1e-3), (5e-5, 1e-3), (1e-4, 5e-4)]:
+        runs.append(dict(DEFAULT, step=step, tol=tol))
     return runs
 
 
@@ -123,6 +127,24 @@ def read(args, material, r):
     return row
 
 
+def read_csv_rows(path):
+    """The rows of a convergence.csv, with its numbers as numbers."""
+    if not os.path.exists(path):
+        sys.exit(f"convergence.py: error: --reference-csv: no file '{path}'")
+    out = []
+    with open(path, newline="") as f:
+        for r in csv.DictReader(f):
+            row = dict(r)
+            for k, v in r.items():
+                if k not in ("material", "status", "cell", "within_1se"):
+                    try:
+                        row[k] = float(v)
+                    except ValueError:
+                        row[k] = float("nan")
+            out.append(row)
+    return out
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--exe", default="build-release/examples/gouge-shear")
@@ -135,6 +157,9 @@ def main():
     ap.add_argument("--materials", default="disk0")
     ap.add_argument("--only", default="", help="run only these grid indices, in this order")
     ap.add_argument("--plot-only", action="store_true")
+    ap.add_argument("--reference-csv", default="",
+                    help="comma-separated convergence.csv files whose runs may serve as references "
+                         "(e.g. the committed docs/accuracy/*.csv) when DIR has no finer run of a material")
     args = ap.parse_args()
     materials = args.materials.split(",")
     for m in materials:
@@ -156,9 +181,10 @@ def main():
     rows = [row for m in materials for r in grid() if (row := read(args, m, r)) is not None]
     if not rows:
         sys.exit("convergence.py: error: no finished run to collect")
-    # the reference: the smallest step at the other defaults
+    # the reference: the smallest step at the other defaults, here or in --reference-csv
+    candidates = rows + [r for path in filter(None, args.reference_csv.split(",")) for r in read_csv_rows(path)]
     for m in materials:
-        ref = reference(rows, m)
+        ref = reference(candidates, m)
         for r in rows:
             if r["material"] != m:
                 continue
