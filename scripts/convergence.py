@@ -266,11 +266,11 @@ def main():
                  f"strain {args.strain}; error bars 2 standard errors)", fontsize=10)
     fig.tight_layout()
     fig.savefig(os.path.join(args.out, "convergence.png"), dpi=110)
-    cost_accuracy_figure(args, rows, materials)
+    cost_accuracy_figure(args, rows, materials, candidates)
     print(f"wrote {args.out}/convergence.csv, convergence.md, convergence.png, cost_accuracy.png ({len(rows)} runs)")
 
 
-def cost_accuracy_figure(args, rows, materials):
+def cost_accuracy_figure(args, rows, materials, candidates):
     """Cost per unit strain against the accuracy measure of docs/accuracy.md: the
     distance of q/p and nu from the reference run, in combined standard errors."""
     fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
@@ -282,7 +282,7 @@ def cost_accuracy_figure(args, rows, materials):
             kind = varied[0] if varied else ("step" if r["step"] != DEFAULT["step"] else "default")
             x = r["cost_updates_per_strain"]
             for a, key in zip(ax, ["q_over_p", "solid_fraction"]):
-                ref = reference(rows, m)[0]
+                ref = reference(candidates, m)[0]
                 se = math.hypot(r[key + "_sem"], ref[key + "_sem"])
                 y = abs(r[key] - ref[key]) / se if se > 0 else 0.0
                 a.scatter([x], [y], marker=markers[kind], s=60 if kind == "default" else 30,
