@@ -97,10 +97,17 @@ int run(const Options& o, Law law) {
         }
         fmt::print("resumed from {} at step {} (strain {:.4f})\n", checkpoint.string(), st.step, cell.strain());
     } else {
-        st.compaction_steps = cell.compact([&](int k, double H) {
-            if (!o.quiet) fmt::print("  compacting: step {:6d}  thickness {:.3f}  nu {:.4f}\n", k, H, cell.solid_fraction());
-            std::fflush(stdout);
-        });
+        st.compaction_steps = cell.compact(
+            [&](int k, double H) {
+                if (!o.quiet) fmt::print("  compacting: step {:6d}  thickness {:.3f}  nu {:.4f}\n", k, H, cell.solid_fraction());
+                std::fflush(stdout);
+            },
+            [] { return !stop_requested; });
+        if (stop_requested) {  // nothing is on disk yet: the output directory is made after the preparation
+            fmt::print(stderr, "gouge-shear: interrupted during the compaction (step {}); nothing was written "
+                       "(run the command again to start afresh)\n", st.compaction_steps);
+            return 130;
+        }
         fmt::print("compacted in {} steps ({}): nu = {:.4f}, H = {:.3f} d\n", st.compaction_steps,
                    cell.compacted() ? "at rest" : "step cap reached", cell.solid_fraction(), cell.thickness());
         if (!cell.compacted()) fmt::print("warning: the packing did not come to rest within the compaction cap\n");

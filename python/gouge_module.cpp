@@ -104,8 +104,20 @@ public:
         : cell_(s, law), shape_(std::move(shape)), identity_(std::move(identity)) {}
 
     int compact() override {
-        py::gil_scoped_release unlocked;
-        return cell_.compact();
+        bool interrupted = false;
+        long calls = 0;
+        int steps = 0;
+        {
+            py::gil_scoped_release unlocked;
+            steps = cell_.compact({}, [&] {  // Ctrl-C stops a long preparation
+                if (++calls % 64 != 0) return true;
+                py::gil_scoped_acquire locked;
+                interrupted = PyErr_CheckSignals() != 0;
+                return !interrupted;
+            });
+        }
+        if (interrupted) throw py::error_already_set();
+        return steps;
     }
     void start_shear() override { cell_.start_shear(); }
     py::dict step(long steps) override {

@@ -2,7 +2,8 @@
 # Checkpoint and restart of gouge-shear: a run stopped midway (simulated with
 # --stop-after-steps, and by a real SIGINT) and resumed with --resume ends in
 # the same state, bit for bit (state_hash), with the same time series and
-# summary as the run that was never stopped; broken or foreign checkpoints
+# summary as the run that was never stopped; a SIGINT during the compaction
+# stops it at once (exit 130, nothing written); broken or foreign checkpoints
 # are refused with a one-line error and exit 2.
 set -u
 exe="$1"
@@ -50,6 +51,21 @@ kill -INT $pid; wait $pid; rc=$?
 [ -f "$work/b/checkpoint.bin" ] || { echo "FAIL: SIGINT left no checkpoint"; fail=1; }
 "$exe" "${args[@]}" --out "$work/b" --resume >/dev/null || { echo "FAIL: resume after SIGINT"; fail=1; }
 same_run "SIGINT at step $(grep -o 'interrupted at step [0-9]*' "$work/b.log" | grep -o '[0-9]*$')" "$work/a" "$work/b"
+
+# a real SIGINT during the compaction (before anything is on disk): a prompt stop, exit 130, no output directory
+"$exe" --particles 4000 --strain 0.1 --out "$work/d" >"$work/d.log" 2>&1 &
+pid=$!
+for _ in $(seq 1 600); do grep -q "compacting: step" "$work/d.log" && break; sleep 0.05; done  # the compaction has begun
+kill -INT $pid
+for _ in $(seq 1 600); do kill -0 $pid 2>/dev/null || break; sleep 0.05; done
+if kill -0 $pid 2>/dev/null; then
+  echo "FAIL: SIGINT during the compaction did not stop it within 30 s"; kill -9 $pid; fail=1
+fi
+wait $pid; rc=$?
+[ $rc -eq 130 ] || { echo "FAIL: SIGINT during the compaction: exit $rc, not 130"; fail=1; }
+grep -q "interrupted during the compaction" "$work/d.log" || { echo "FAIL: no message: $(tail -1 "$work/d.log")"; fail=1; }
+[ ! -e "$work/d" ] || { echo "FAIL: an interrupted compaction left $work/d"; fail=1; }
+[ $fail -ne 0 ] || echo "ok   SIGINT during the compaction: $(grep "interrupted during" "$work/d.log")"
 
 # refusals: other options, a corrupted, a truncated, a foreign checkpoint, none at all
 refuse() {  # refuse "what" args...

@@ -202,3 +202,29 @@ def test_conjugate_gradient_switched_on_after_start_shear():
     assert c.state_hash() != plain.state_hash()  # another solver, another trajectory
     assert fast["converged"] and slow["converged"]
     assert abs(c.measure()["solid_fraction"] - plain.measure()["solid_fraction"]) < 0.01
+
+
+def test_ctrl_c_stops_a_long_compaction():
+    """SIGINT during compact() raises KeyboardInterrupt at once, not after the preparation."""
+    import signal
+    import sys
+    import time
+    code = ("import gouge, sys\n"
+            "s = gouge.ShearCellSettings(); s.particles = 4000\n"
+            "c = gouge.ShearCell(s)\n"
+            "print('compacting', flush=True)\n"
+            "try:\n"
+            "    c.compact()\n"
+            "except KeyboardInterrupt:\n"
+            "    print('interrupted', flush=True); sys.exit(7)\n"
+            "print('finished', flush=True)\n")
+    p = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, text=True, env=os.environ.copy())
+    assert p.stdout.readline().strip() == "compacting"
+    time.sleep(0.5)
+    p.send_signal(signal.SIGINT)
+    try:
+        out, _ = p.communicate(timeout=30)
+    except subprocess.TimeoutExpired:
+        p.kill()
+        pytest.fail("compact() went on for 30 s after SIGINT")
+    assert p.returncode == 7 and "interrupted" in out, (p.returncode, out)

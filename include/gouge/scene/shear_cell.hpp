@@ -142,8 +142,11 @@ public:
     /// or the step cap. The falling wall is
     /// capped at a quarter of a (5× wider) alert distance per step, so that no
     /// contact is missed. `progress(step, thickness)` is called every 200
-    /// steps. Returns the steps made.
-    int compact(const std::function<void(int, double)>& progress = {}) {
+    /// steps; `keep_going()`, if given, before every step: false stops the
+    /// compaction there (compacted() stays false; a Ctrl-C of a long
+    /// preparation). Returns the steps made.
+    int compact(const std::function<void(int, double)>& progress = {},
+                const std::function<bool()>& keep_going = {}) {
         StepSettings st = step_settings();
         st.threads = 1;
         st.overlap_correction = 1.0;  // overlaps of the loose packing pushed apart at once
@@ -156,6 +159,7 @@ public:
         int k = 0;
         compacted_ = false;
         for (; k < s_.compaction_max_steps; ++k) {
+            if (keep_going && !keep_going()) break;
             initial_overlap_ = stepper.step(sys_).max_overlap;
             BodyMotion& top = sys_.motion[top_body()];
             top.vy = std::max(top.vy, -v_cap);  // a falling wall must not outrun the alert distance
