@@ -105,13 +105,11 @@ public:
 
     int compact() override {
         bool interrupted = false;
-        long calls = 0;
         int steps = 0;
         {
             py::gil_scoped_release unlocked;
-            steps = cell_.compact({}, [&] {  // Ctrl-C stops a long preparation
-                if (++calls % 64 != 0) return true;
-                py::gil_scoped_acquire locked;
+            steps = cell_.compact({}, [&] {  // Ctrl-C stops a long preparation at the next step
+                py::gil_scoped_acquire locked;  // microseconds, against a compaction step's milliseconds
                 interrupted = PyErr_CheckSignals() != 0;
                 return !interrupted;
             });

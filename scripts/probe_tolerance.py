@@ -3,12 +3,13 @@
 
 Usage: PYTHONPATH=build-release/python scripts/probe_tolerance.py MATERIAL
            [--particles 1000] [--strain 0.75] [--steps 50] [--tol 2e-5] [--cap 4000]
-           [--strain-per-step 2e-4] [--prepare-tol 1.666e-4] [--walls]
+           [--strain-per-step 2e-4] [--prepare-tol 1.666e-4] [--prepare-cap 2000] [--walls]
 
 A Lees-Edwards cell (the wall cell with --walls) of MATERIAL (disk0, disk01,
 octagon, square) is sheared to --strain at the default tolerance, saved, and
-loaded into a cell whose solver has tolerance --tol and cap --cap; --steps
-steps are then made from that state. Prints one JSON line: the fraction of
+loaded into a new cell (not compacted: the saved state replaces it) whose
+solver has tolerance --tol and cap --cap; --steps steps are then made from
+that state. Prints one JSON line: the fraction of
 steps that reached the tolerance, their mean iterations, the mean
 natural-map error and the seconds per step. A tolerance a whole run cannot
 afford is measured here on the steps of a steady state instead.
@@ -20,7 +21,10 @@ import sys
 import tempfile
 import time
 
-import gouge
+try:
+    import gouge
+except ImportError:
+    sys.exit("probe_tolerance.py: error: no module gouge (set PYTHONPATH to the build's python/ directory)")
 
 MATERIALS = {"disk0": ("disk", 0, 0.0), "disk01": ("disk", 0, 0.1), "octagon": ("polygon", 8, 0.0),
              "square": ("polygon", 4, 0.0)}
@@ -36,13 +40,16 @@ def main():
     ap.add_argument("--cap", type=int, default=4000)
     ap.add_argument("--strain-per-step", type=float, default=2e-4)
     ap.add_argument("--prepare-tol", type=float, default=1.666e-4, help="tolerance of the shear to --strain")
+    ap.add_argument("--prepare-cap", type=int, default=2000, help="iteration cap of the shear to --strain")
     ap.add_argument("--walls", action="store_true", help="the wall cell instead of Lees-Edwards")
     a = ap.parse_args()
-    if a.steps < 1 or a.cap < 1 or not a.tol > 0 or not a.strain > 0:
-        sys.exit("probe_tolerance.py: error: --steps and --cap must be >= 1, --tol and --strain > 0")
+    if min(a.steps, a.cap, a.prepare_cap) < 1 or a.particles < 2:
+        sys.exit("probe_tolerance.py: error: --steps, --cap and --prepare-cap must be >= 1, --particles >= 2")
+    if not min(a.tol, a.prepare_tol, a.strain, a.strain_per_step) > 0:
+        sys.exit("probe_tolerance.py: error: --tol, --prepare-tol, --strain and --strain-per-step must be > 0")
     shape, sides, mu_r = MATERIALS[a.material]
 
-    def cell(tol, cap):
+    def cell(tol, cap, prepare):
         s = gouge.ShearCellSettings()
         s.particles = a.particles
         s.lees_edwards = not a.walls
@@ -52,26 +59,27 @@ def main():
         s.max_iterations = cap
         s.compaction_tolerance = 1.666e-4  # the same packing whatever --tol
         c = gouge.ShearCell(s, shape=shape, sides=sides, mu_r=mu_r)
-        c.compact()
-        c.start_shear()
+        if prepare:
+            c.compact()
+            c.start_shear()
         return c
 
-    prepared = cell(a.prepare_tol, 2000)
+    prepared = cell(a.prepare_tol, a.prepare_cap, True)
     t = time.time()
     prepared.shear_to(a.strain)
     prepare_seconds = time.time() - t
     with tempfile.TemporaryDirectory() as tmp:
         path = os.path.join(tmp, "state.bin")
         prepared.save_checkpoint(path)
-        probe = cell(a.tol, a.cap)
-        probe.load_checkpoint(path)
+        probe = cell(a.tol, a.cap, False)
+        probe.load_checkpoint(path)  # the saved state replaces the new cell's
     t = time.time()
     reports = [probe.step(1) for _ in range(a.steps)]
     seconds = time.time() - t
     its = [r["iterations"] for r in reports]
     print(json.dumps({
         "material": a.material, "cell": "walls" if a.walls else "lees-edwards", "particles": a.particles,
-        "strain": a.strain, "strain_per_step": a.strain_per_step, "prepare_tol": a.prepare_tol, "tol": a.tol,
+        "strain": a.strain, "strain_per_step": a.strain_per_step, "prepare_tol": a.prepare_tol, "prepare_cap": a.prepare_cap, "tol": a.tol,
         "cap": a.cap, "steps": a.steps, "converged_fraction": sum(bool(r["converged"]) for r in reports) / a.steps,
         "mean_iterations": sum(its) / a.steps, "max_iterations": max(its),
         "mean_natural_map_error": sum(r["natural_map_error"] for r in reports) / a.steps,

@@ -55,17 +55,19 @@ same_run "SIGINT at step $(grep -o 'interrupted at step [0-9]*' "$work/b.log" | 
 # a real SIGINT during the compaction (before anything is on disk): a prompt stop, exit 130, no output directory
 "$exe" --particles 4000 --strain 0.1 --out "$work/d" >"$work/d.log" 2>&1 &
 pid=$!
+bad=0
 for _ in $(seq 1 600); do grep -q "compacting: step" "$work/d.log" && break; sleep 0.05; done  # the compaction has begun
-kill -INT $pid
-for _ in $(seq 1 600); do kill -0 $pid 2>/dev/null || break; sleep 0.05; done
-if kill -0 $pid 2>/dev/null; then
-  echo "FAIL: SIGINT during the compaction did not stop it within 30 s"; kill -9 $pid; fail=1
+kill -INT "$pid"
+for _ in $(seq 1 600); do kill -0 "$pid" 2>/dev/null || break; sleep 0.05; done
+if kill -0 "$pid" 2>/dev/null; then
+  echo "FAIL: SIGINT during the compaction did not stop it within 30 s"; kill -9 "$pid"; bad=1
 fi
-wait $pid; rc=$?
-[ $rc -eq 130 ] || { echo "FAIL: SIGINT during the compaction: exit $rc, not 130"; fail=1; }
-grep -q "interrupted during the compaction" "$work/d.log" || { echo "FAIL: no message: $(tail -1 "$work/d.log")"; fail=1; }
-[ ! -e "$work/d" ] || { echo "FAIL: an interrupted compaction left $work/d"; fail=1; }
-[ $fail -ne 0 ] || echo "ok   SIGINT during the compaction: $(grep "interrupted during" "$work/d.log")"
+wait "$pid"; rc=$?
+[ $rc -eq 130 ] || { echo "FAIL: SIGINT during the compaction: exit $rc, not 130"; bad=1; }
+grep -q "interrupted during the compaction" "$work/d.log" || { echo "FAIL: no message: $(tail -1 "$work/d.log")"; bad=1; }
+[ ! -e "$work/d" ] || { echo "FAIL: an interrupted compaction left $work/d"; bad=1; }
+[ $bad -ne 0 ] || echo "ok   SIGINT during the compaction: $(grep "interrupted during" "$work/d.log")"
+[ $bad -eq 0 ] || fail=1
 
 # refusals: other options, a corrupted, a truncated, a foreign checkpoint, none at all
 refuse() {  # refuse "what" args...

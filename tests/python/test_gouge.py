@@ -205,11 +205,13 @@ def test_conjugate_gradient_switched_on_after_start_shear():
 
 
 def test_ctrl_c_stops_a_long_compaction():
-    """SIGINT during compact() raises KeyboardInterrupt at once, not after the preparation."""
+    """SIGINT during compact() raises KeyboardInterrupt at the next compaction step, not after
+    the preparation (minutes at 4000 particles)."""
     import signal
     import sys
     import time
-    code = ("import gouge, sys\n"
+    code = ("import gouge, signal, sys\n"
+            "signal.signal(signal.SIGINT, signal.default_int_handler)\n"  # even if the runner ignores SIGINT
             "s = gouge.ShearCellSettings(); s.particles = 4000\n"
             "c = gouge.ShearCell(s)\n"
             "print('compacting', flush=True)\n"
@@ -219,7 +221,11 @@ def test_ctrl_c_stops_a_long_compaction():
             "    print('interrupted', flush=True); sys.exit(7)\n"
             "print('finished', flush=True)\n")
     p = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, text=True, env=os.environ.copy())
-    assert p.stdout.readline().strip() == "compacting"
+    try:
+        assert p.stdout.readline().strip() == "compacting"
+    except AssertionError:
+        p.kill()
+        raise
     time.sleep(0.5)
     p.send_signal(signal.SIGINT)
     try:
