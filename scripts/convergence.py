@@ -6,6 +6,7 @@ Usage: scripts/convergence.py --exe GOUGE_SHEAR --out DIR [--jobs 1]
                               [--particles 1000] [--strain 1.5]
                               [--materials disk0,disk01,octagon,square]
                               [--cell lees-edwards] [--only I,J,...] [--plot-only]
+                              [--seed 1] [--reference-csv A.csv,B.csv]
 
 For each material, one parameter is varied at a time about the defaults
 (strain per step 2e-4, theta 0.5, overlap correction beta 0.05, tolerance
@@ -109,7 +110,7 @@ def read(args, material, r):
     if j["status"] == "interrupted":  # stopped by a signal: it can be resumed, and is not a point yet
         return None
     b = j["bulk"]
-    row = {"material": material, "step": r["step"], "theta": r["theta"], "beta": r["beta"], "tol": r["tol"],
+    row = {"seed": args.seed, "material": material, "step": r["step"], "theta": r["theta"], "beta": r["beta"], "tol": r["tol"],
            "status": j["status"], "particles": j["particles"], "cell": j.get("cell", "walls"),
            "wall_seconds": j["wall_seconds"], "iterations_per_step": j["iterations_per_step"],
            "max_overlap": j["max_overlap"], "natural_map_error": j["natural_map_error"]["mean"],
@@ -133,7 +134,12 @@ def read_csv_rows(path):
         sys.exit(f"convergence.py: error: --reference-csv: no file '{path}'")
     out = []
     with open(path, newline="") as f:
-        for r in csv.DictReader(f):
+        reader = csv.DictReader(f)
+        missing = {"material", "step", "theta", "beta", "tol", "status", "q_over_p", "solid_fraction"} - set(
+            reader.fieldnames or [])
+        if missing:
+            sys.exit(f"convergence.py: error: --reference-csv '{path}' has no column {', '.join(sorted(missing))}")
+        for r in reader:
             row = dict(r)
             for k, v in r.items():
                 if k not in ("material", "status", "cell", "within_1se"):
@@ -172,6 +178,8 @@ def main():
         picked = [g[int(k)] for k in args.only.split(",")] if args.only else g
     except (ValueError, IndexError):
         sys.exit(f"convergence.py: error: --only takes grid indices 0..{len(g) - 1}, comma-separated: '{args.only}'")
+    references = [r for path in filter(None, args.reference_csv.split(",")) for r in read_csv_rows(path)
+                  if r.get("cell", args.cell) == args.cell and int(r.get("particles", args.particles)) == args.particles]
     os.makedirs(os.path.join(args.out, "runs"), exist_ok=True)
     if not args.plot_only:
         todo = [(m, r) for m in materials for r in picked]
@@ -182,7 +190,7 @@ def main():
     if not rows:
         sys.exit("convergence.py: error: no finished run to collect")
     # the reference: the smallest step at the other defaults, here or in --reference-csv
-    candidates = rows + [r for path in filter(None, args.reference_csv.split(",")) for r in read_csv_rows(path)]
+    candidates = rows + references  # --reference-csv rows of the same cell and size
     for m in materials:
         ref = reference(candidates, m)
         for r in rows:
@@ -274,12 +282,14 @@ def cost_accuracy_figure(args, rows, materials, candidates):
     """Cost per unit strain against the accuracy measure of docs/accuracy.md: the
     distance of q/p and nu from the reference run, in combined standard errors."""
     fig, ax = plt.subplots(1, 2, figsize=(11, 4.2))
-    markers = {"step": "o", "theta": "s", "beta": "^", "tol": "D", "default": "*"}
+    markers = {"step": "o", "theta": "s", "beta": "^", "tol": "D", "step+tol": "P", "default": "*"}
     for m in materials:
         mine = [r for r in rows if r["material"] == m and "q_over_p_minus_ref" in r and r["status"] == "completed"]
         for r in mine:
             varied = [k for k in ("theta", "beta", "tol") if r[k] != DEFAULT[k]]
             kind = varied[0] if varied else ("step" if r["step"] != DEFAULT["step"] else "default")
+            if varied == ["tol"] and r["step"] != DEFAULT["step"]:
+                kind = "step+tol"
             x = r["cost_updates_per_strain"]
             for a, key in zip(ax, ["q_over_p", "solid_fraction"]):
                 ref = reference(candidates, m)[0]
@@ -287,7 +297,7 @@ def cost_accuracy_figure(args, rows, materials, candidates):
                 y = abs(r[key] - ref[key]) / se if se > 0 else 0.0
                 a.scatter([x], [y], marker=markers[kind], s=60 if kind == "default" else 30,
                           color="tab:red" if kind == "default" else "tab:blue")
-                label = (f"Δγ {r['step']:g}" + (f", θ {r['theta']:g}" if r["theta"] != 0.5 else "") +
+                label = ((f"{m}: " if len(materials) > 1 else "") + f"Δγ {r['step']:g}" + (f", θ {r['theta']:g}" if r["theta"] != 0.5 else "") +
                          (f", β {r['beta']:g}" if r["beta"] != 0.05 else "") +
                          (f", tol {r['tol']:g}" if r["tol"] != DEFAULT["tol"] else ""))
                 a.annotate(label, (x, y), fontsize=6, xytext=(3, 3), textcoords="offset points")
