@@ -285,6 +285,9 @@ def cost_accuracy_figure(args, rows, materials, candidates):
     markers = {"step": "o", "theta": "s", "beta": "^", "tol": "D", "step+tol": "P", "default": "*"}
     for m in materials:
         mine = [r for r in rows if r["material"] == m and "q_over_p_minus_ref" in r and r["status"] == "completed"]
+        if not mine:
+            continue
+        ref = reference(candidates, m)[0]  # exists: the rows above were measured against it
         for r in mine:
             varied = [k for k in ("theta", "beta", "tol") if r[k] != DEFAULT[k]]
             kind = varied[0] if varied else ("step" if r["step"] != DEFAULT["step"] else "default")
@@ -292,7 +295,6 @@ def cost_accuracy_figure(args, rows, materials, candidates):
                 kind = "step+tol"
             x = r["cost_updates_per_strain"]
             for a, key in zip(ax, ["q_over_p", "solid_fraction"]):
-                ref = reference(candidates, m)[0]
                 se = math.hypot(r[key + "_sem"], ref[key + "_sem"])
                 y = abs(r[key] - ref[key]) / se if se > 0 else 0.0
                 a.scatter([x], [y], marker=markers[kind], s=60 if kind == "default" else 30,
