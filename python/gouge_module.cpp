@@ -346,6 +346,7 @@ PYBIND11_MODULE(gouge, m) {
         .def_readwrite("tolerance", &gouge::ShearCellSettings::tolerance)
         .def_readwrite("max_iterations", &gouge::ShearCellSettings::max_iterations)
         .def_readwrite("conjugate_gradient", &gouge::ShearCellSettings::conjugate_gradient)
+        .def_readwrite("relaxation", &gouge::ShearCellSettings::relaxation)
         .def_readwrite("wall_mass", &gouge::ShearCellSettings::wall_mass)
         .def_readwrite("loose_fraction", &gouge::ShearCellSettings::loose_fraction)
         .def_readwrite("compaction_max_steps", &gouge::ShearCellSettings::compaction_max_steps)

@@ -1,9 +1,10 @@
 #!/usr/bin/python3
-"""Can the NLGS reach a tolerance on a sheared state? (docs/accuracy.md)
+"""Can the NLGS reach a tolerance on a sheared state, and at what cost? (docs/accuracy.md, docs/performance.md)
 
 Usage: PYTHONPATH=build-release/python scripts/probe_tolerance.py MATERIAL
            [--particles 1000] [--strain 0.75] [--steps 50] [--tol 2e-5] [--cap 4000]
            [--strain-per-step 2e-4] [--prepare-tol 1.666e-4] [--prepare-cap 2000] [--walls]
+           [--relaxation 1.0] [--state FILE]
 
 A Lees-Edwards cell (the wall cell with --walls) of MATERIAL (disk0, disk01,
 octagon, square) is sheared to --strain at the default tolerance, saved, and
@@ -12,7 +13,12 @@ solver has tolerance --tol and cap --cap; --steps steps are then made from
 that state. Prints one JSON line: the fraction of
 steps that reached the tolerance, their mean iterations, the mean
 natural-map error and the seconds per step. A tolerance a whole run cannot
-afford is measured here on the steps of a steady state instead.
+afford is measured here on the steps of a steady state instead; so is a
+solver setting (--relaxation: the over-relaxation ω of the probe's NLGS).
+With --state FILE the prepared state is kept in FILE and, when FILE exists,
+read from it instead of shearing again (it must come from the same MATERIAL,
+--particles and cell: the load refuses another cell), so that several
+settings are probed on one state.
 """
 import argparse
 import json
@@ -42,14 +48,18 @@ def main():
     ap.add_argument("--prepare-tol", type=float, default=1.666e-4, help="tolerance of the shear to --strain")
     ap.add_argument("--prepare-cap", type=int, default=2000, help="iteration cap of the shear to --strain")
     ap.add_argument("--walls", action="store_true", help="the wall cell instead of Lees-Edwards")
+    ap.add_argument("--relaxation", type=float, default=1.0, help="over-relaxation of the probe's NLGS, in (0, 2)")
+    ap.add_argument("--state", help="keep the prepared state in this file; read it if it exists")
     a = ap.parse_args()
+    if not 0.0 < a.relaxation < 2.0:
+        sys.exit("probe_tolerance.py: error: --relaxation must lie in (0, 2)")
     if min(a.steps, a.cap, a.prepare_cap) < 1 or a.particles < 2:
         sys.exit("probe_tolerance.py: error: --steps, --cap and --prepare-cap must be >= 1, --particles >= 2")
     if not min(a.tol, a.prepare_tol, a.strain, a.strain_per_step) > 0:
         sys.exit("probe_tolerance.py: error: --tol, --prepare-tol, --strain and --strain-per-step must be > 0")
     shape, sides, mu_r = MATERIALS[a.material]
 
-    def cell(tol, cap, prepare):
+    def cell(tol, cap, prepare, relaxation=1.0):
         s = gouge.ShearCellSettings()
         s.particles = a.particles
         s.lees_edwards = not a.walls
@@ -57,6 +67,7 @@ def main():
         s.strain_per_step = a.strain_per_step
         s.tolerance = tol
         s.max_iterations = cap
+        s.relaxation = relaxation
         s.compaction_tolerance = 1.666e-4  # the same packing whatever --tol
         c = gouge.ShearCell(s, shape=shape, sides=sides, mu_r=mu_r)
         if prepare:
@@ -64,15 +75,20 @@ def main():
             c.start_shear()
         return c
 
-    prepared = cell(a.prepare_tol, a.prepare_cap, True)
-    t = time.time()
-    prepared.shear_to(a.strain)
-    prepare_seconds = time.time() - t
+    prepare_seconds = 0.0
     with tempfile.TemporaryDirectory() as tmp:
-        path = os.path.join(tmp, "state.bin")
-        prepared.save_checkpoint(path)
-        probe = cell(a.tol, a.cap, False)
-        probe.load_checkpoint(path)  # the saved state replaces the new cell's
+        path = a.state or os.path.join(tmp, "state.bin")
+        if not (a.state and os.path.exists(a.state)):
+            prepared = cell(a.prepare_tol, a.prepare_cap, True)
+            t = time.time()
+            prepared.shear_to(a.strain)
+            prepare_seconds = time.time() - t
+            prepared.save_checkpoint(path)
+        probe = cell(a.tol, a.cap, False, a.relaxation)
+        try:
+            probe.load_checkpoint(path)  # the saved state replaces the new cell's
+        except gouge.Error as e:
+            sys.exit(f"probe_tolerance.py: error: {path}: {e}")
     t = time.time()
     reports = [probe.step(1) for _ in range(a.steps)]
     seconds = time.time() - t
@@ -80,8 +96,9 @@ def main():
     print(json.dumps({
         "material": a.material, "cell": "walls" if a.walls else "lees-edwards", "particles": a.particles,
         "strain": a.strain, "strain_per_step": a.strain_per_step, "prepare_tol": a.prepare_tol, "prepare_cap": a.prepare_cap, "tol": a.tol,
-        "cap": a.cap, "steps": a.steps, "converged_fraction": sum(bool(r["converged"]) for r in reports) / a.steps,
-        "mean_iterations": sum(its) / a.steps, "max_iterations": max(its),
+        "cap": a.cap, "relaxation": a.relaxation, "steps": a.steps, "converged_fraction": sum(bool(r["converged"]) for r in reports) / a.steps,
+        "mean_iterations": sum(its) / a.steps, "median_iterations": sorted(its)[len(its) // 2],
+        "max_iterations": max(its), "capped_steps": sum(i >= a.cap for i in its),
         "mean_natural_map_error": sum(r["natural_map_error"] for r in reports) / a.steps,
         "seconds_per_step": seconds / a.steps, "prepare_seconds": prepare_seconds}))
 

@@ -196,6 +196,7 @@ nlohmann::json summary_json(RunRecord& r, const Cell& cell) {
     j["tolerance"] = s.tolerance;
     j["max_iterations"] = s.max_iterations;
     j["conjugate_gradient"] = s.conjugate_gradient;
+    j["relaxation"] = s.relaxation;
     j["wall_mass"] = cell.wall_mass();
     j["seed"] = s.seed;
     j["threads"] = o.threads;

@@ -17,6 +17,8 @@ expect_error "strain" --strain 1e
 expect_error "particles: 1 required" --particles
 expect_error "threads" --threads 0
 expect_error "threads" --threads 65
+expect_error "relaxation: 2 is out of range" --relaxation 2
+expect_error "relaxation: 0 is out of range" --relaxation 0
 expect_error "inertial-number" --inertial-number 2
 expect_error "sides: 9 is not supported" --shape polygon --sides 9
 expect_error "sides" --shape polygon --sides 2

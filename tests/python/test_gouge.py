@@ -60,6 +60,8 @@ def test_bad_arguments_raise_with_the_message():
         gouge.ShearCell(small_settings(particles=1))
     with pytest.raises(gouge.Error, match="inertial number must lie in"):
         small_settings(inertial_number=2.0).validate()
+    with pytest.raises(gouge.Error, match="relaxation must lie in"):
+        small_settings(relaxation=2.0).validate()
     c = gouge.ShearCell(small_settings())
     with pytest.raises(gouge.Error, match="call start_shear"):
         c.measure()

@@ -114,6 +114,42 @@ TEST_CASE("NNCG-accelerated NLGS: a sheared cell's steps in fewer sweeps, to the
     CHECK(cg_error < 2.0 * plain_error);  // it stops on the same norms, after a sweep
 }
 
+TEST_CASE("Relaxed NLGS: the compaction ignores it; the shear's steps converge to the same accuracy", "[scene][shear]") {
+    ShearCellSettings s;
+    s.particles = 200;
+    s.seed = 4;
+    ShearCell<Disk, RollingFriction> plain(s, RollingFriction(0.4, 0.1));
+    s.relaxation = GENERATE(0.7, 1.3);
+    INFO("relaxation " << s.relaxation);
+    ShearCell<Disk, RollingFriction> relaxed(s, RollingFriction(0.4, 0.1));
+    plain.compact();
+    relaxed.compact();
+    for (std::size_t b = 0; b < plain.system().particle_count(); ++b) {  // the same packing, to the bit
+        REQUIRE(plain.system().pose[b].x.x() == relaxed.system().pose[b].x.x());
+        REQUIRE(plain.system().pose[b].x.y() == relaxed.system().pose[b].x.y());
+    }
+    plain.start_shear();
+    relaxed.start_shear();
+    auto run = [](auto& cell) {
+        double converged = 0.0, worst_error = 0.0;
+        for (int k = 0; k < 60; ++k) {
+            const auto c = cell.step();
+            converged += c.report.solve.converged;
+            worst_error = std::max(worst_error, c.report.natural_map_error);
+        }
+        return std::make_pair(converged, worst_error);
+    };
+    const auto [plain_converged, plain_error] = run(plain);
+    const auto [relaxed_converged, relaxed_error] = run(relaxed);
+    INFO("worst natural-map error " << plain_error << " against " << relaxed_error);
+    INFO("steps converged " << plain_converged << " against " << relaxed_converged);
+    CHECK(plain_converged >= 55.0);  // the first steps after the compaction may reach the cap
+    CHECK(relaxed_converged >= plain_converged - 3.0);
+    // the stopping test reads the exact solve's step, not the relaxed one: the same accuracy
+    CHECK(relaxed_error < 2.0 * plain_error);
+    CHECK(relaxed_error > 0.2 * plain_error);
+}
+
 TEST_CASE("Shear cell settings: invalid values are refused with a sentence", "[scene]") {
     ShearCellSettings s;
     s.d_min = 2.0;

@@ -107,7 +107,8 @@ TEST_CASE("Vertical stack of disks under gravity: contact forces equal the weigh
     sys.gravity = {0.0, -g};
     StepSettings settings = tight(h);
     settings.nlgs.conjugate_gradient = GENERATE(false, true);  // plain and NNCG-accelerated sweeps: the same forces
-    INFO("conjugate gradient " << settings.nlgs.conjugate_gradient);
+    settings.nlgs.relaxation = GENERATE(1.0, 0.7, 1.5);       // under- and over-relaxed updates: the same forces
+    INFO("conjugate gradient " << settings.nlgs.conjugate_gradient << ", relaxation " << settings.nlgs.relaxation);
     MoreauJean<Disk, Coulomb, RoughWall> stepper(Coulomb(0.4), RoughWall{}, settings);
     for (int k = 0; k < 5; ++k) {
         const auto rep = stepper.step(sys);

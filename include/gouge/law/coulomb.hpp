@@ -36,6 +36,12 @@ struct Coulomb {
         p.mu = k.mu;
         return solve(p);
     }
+    /// The nearest point of the contact's cone K = {|r_t| ≤ μ r_n} to R (for
+    /// the over-relaxed update of solver/nlgs.hpp).
+    [[nodiscard, gnu::always_inline]] static LocalVector<2> project(const LocalVector<2>& R, const Parameters& k) {
+        const auto q = project_on_friction_cone({R[0], R[1]}, k.mu);
+        return {q[0], q[1]};
+    }
     /// The natural-map residual with a contact's parameters.
     [[nodiscard]] static double natural_map_residual(LocalProblem<2> p, const Parameters& k, const LocalVector<2>& R,
                                                      double rho) {

@@ -41,6 +41,12 @@ struct RollingFriction {
         p.roll_limit = k.roll_limit;
         return solve(p);
     }
+    /// The nearest point of the contact's cone K = {|r_t| ≤ μ r_n, |m| ≤ μ_r |ℓ| r_n}
+    /// to R (for the over-relaxed update of solver/nlgs.hpp).
+    [[nodiscard]] static LocalVector<3> project(const LocalVector<3>& R, const Parameters& k) {
+        const auto q = project_on_rolling_cone({R[0], R[1], R[2]}, k.mu, k.roll_limit);
+        return {q[0], q[1], q[2]};
+    }
     /// The natural-map residual with a contact's parameters.
     [[nodiscard]] static double natural_map_residual(LocalProblem<3> p, const Parameters& k, const LocalVector<3>& R,
                                                      double rho) {

@@ -60,6 +60,7 @@ struct ShearCellSettings {
     double tolerance = NlgsSettings{}.tolerance;  ///< NLGS tolerance (quad norm)
     int max_iterations = 2000;       ///< NLGS iteration cap
     bool conjugate_gradient = false;  ///< NNCG-accelerated NLGS (solver/nlgs.hpp; serial, contact order)
+    double relaxation = NlgsSettings{}.relaxation;  ///< ω of the shear's relaxed NLGS updates (solver/nlgs.hpp; the compaction: 1)
     double wall_mass = 0.0;          ///< top wall mass (or the Lees–Edwards height's); 0: ρ L d (one layer of grains)
     double loose_fraction = 0.5;     ///< solid fraction of the random placement
     int compaction_max_steps = 20000;  ///< cap on compaction steps
@@ -82,6 +83,7 @@ struct ShearCellSettings {
         require(wall_mass >= 0.0, "shear cell: the wall mass must be >= 0 (0: automatic)");
         require(loose_fraction > 0.05 && loose_fraction < 0.6, "shear cell: the loose fraction must lie in (0.05, 0.6)");
         require(overlap_correction >= 0.0 && overlap_correction <= 1.0, "shear cell: the overlap correction must lie in [0, 1]");
+        require(relaxation > 0.0 && relaxation < 2.0, "shear cell: the relaxation must lie in (0, 2)");
     }
 };
 
@@ -153,6 +155,7 @@ public:
         st.alert = std::max(5.0 * s_.alert, 0.2);  // the wall falls a quarter of it per step
         st.dt = compaction_dt * std::sqrt(s_.density / s_.pressure);  // independent of the shear's h
         st.nlgs.tolerance = s_.compaction_tolerance > 0.0 ? s_.compaction_tolerance : s_.tolerance;
+        st.nlgs.relaxation = 1.0;  // the same packing whatever the shear's relaxation
         MoreauJean<S, Coulomb, RoughWall> stepper(Coulomb(0.0), RoughWall{}, st);
         const double v_cap = 0.25 * st.alert / st.dt;
         double window_sum = 0.0, previous_mean = -1.0;
@@ -303,6 +306,7 @@ private:
         st.nlgs.tolerance = s_.tolerance;
         st.nlgs.max_iterations = s_.max_iterations;
         st.nlgs.conjugate_gradient = s_.conjugate_gradient;
+        st.nlgs.relaxation = s_.relaxation;
         return st;
     }
 

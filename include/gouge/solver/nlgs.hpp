@@ -12,8 +12,16 @@
 // caused by its own update, and WR_α = W_α R_α the velocity its impulse produces;
 //   quad = sqrt(Σ|ΔU|² / Σ|WR|²),  maxm = max|ΔU| / sqrt(Σ|WR|² / n).
 // The NLGS stops when quad < tol and maxm < 16 tol, or at the iteration cap.
+//
+// Over-relaxation (NlgsSettings::relaxation ω ≠ 1, block SOR as in Jourdan,
+// Alart & Jean 1998 and Erleben's projected Gauss–Seidel, 2007): the exact
+// local solution R_GS is relaxed to Π_K(R_old + ω (R_GS − R_old)), the
+// projection onto the contact's cone keeping every iterate admissible (for
+// ω < 1 the point lies between two points of the convex cone: no projection);
+// laws without a projection (RoughWall) keep ω = 1.
 #include <algorithm>
 #include <cmath>
+#include <concepts>
 #include <type_traits>
 #include <cstddef>
 #include <optional>
@@ -89,15 +97,24 @@ inline LocalProblem<D> local_problem(const ContactRow<D, P>& r, const BodyMotion
     return p;
 }
 
+/// A law whose cone has a projection (law/coulomb.hpp, law/rolling_friction.hpp).
+template <class L>
+concept ProjectingLaw = requires(const LocalVector<L::dofs>& R, const typename L::Parameters& k) {
+    { L::project(R, k) } -> std::same_as<LocalVector<L::dofs>>;
+};
+
 /// The exact local solve of one contact at the velocities of bodies a and b
-/// (b as row r sees it), its share of the norms; stores the new impulse in r
-/// and returns its change.
+/// (b as row r sees it), relaxed by omega (1: none), its share of the norms;
+/// stores the new impulse in r and returns its change. The norms measure the
+/// exact solve's step R_GS − R_old, whatever omega: relaxation scales the
+/// step taken, not the residual the stopping test reads.
 template <ContactLaw L>
 [[gnu::always_inline]] inline LocalVector<L::dofs> local_update(RowOf<L>& r, const BodyMotion& a,
-                                                                const BodyMotion& b, NormSums& sums) {
+                                                                const BodyMotion& b, NormSums& sums,
+                                                                double omega) {
     constexpr int D = L::dofs;
     const LocalProblem<D> p = local_problem(r, a, b);
-    const LocalVector<D> R = L::solve(p, r.law);
+    LocalVector<D> R = L::solve(p, r.law);
     LocalVector<D> dR;
     double dU2 = 0.0, WR2 = 0.0;
     for (int q = 0; q < D; ++q) dR[q] = R[q] - r.R[q];
@@ -107,39 +124,47 @@ template <ContactLaw L>
             wr += r.W[q * D + c] * R[c];
             wdr += r.W[q * D + c] * dR[c];
         }
-        dU2 += wdr * wdr;  // the jump of U this update caused
-        WR2 += wr * wr;    // the velocity the impulse produces
+        dU2 += wdr * wdr;  // the jump of U the exact update causes
+        WR2 += wr * wr;    // the velocity its impulse produces
     }
-    r.R = R;
     sums.dU2 += dU2;
     sums.WR2 += WR2;
     sums.max_dU2 = std::max(sums.max_dU2, dU2);
+    if constexpr (ProjectingLaw<L>) {
+        if (omega != 1.0) {
+            for (int q = 0; q < D; ++q) R[q] = r.R[q] + omega * dR[q];
+            if (omega > 1.0) R = L::project(R, r.law);  // below 1: between two points of the convex cone, in it
+            for (int q = 0; q < D; ++q) dR[q] = R[q] - r.R[q];
+        }
+    }
+    r.R = R;
     return dR;
 }
 
 /// The exact local solve of one contact at the current velocities, its
 /// impulse change pushed into the two bodies, and its share of the norms.
 template <ContactLaw L>
-[[gnu::always_inline]] inline void update_contact(RowOf<L>& r, std::span<BodyMotion> motion, NormSums& sums) {
+[[gnu::always_inline]] inline void update_contact(RowOf<L>& r, std::span<BodyMotion> motion, NormSums& sums,
+                                                   double omega) {
     BodyMotion& a = motion[r.i];
     BodyMotion& b = motion[r.j];
-    const LocalVector<L::dofs> dR = local_update<L>(r, a, b, sums);
+    const LocalVector<L::dofs> dR = local_update<L>(r, a, b, sums, omega);
     apply_impulse(r, dR, a, b);
 }
 
-/// One Gauss–Seidel sweep over contact rows of law L, forward or backward.
+/// One Gauss–Seidel sweep over contact rows of law L, forward or backward, relaxed by omega.
 template <ContactLaw L>
 inline void sweep_rows(std::vector<RowOf<L>>& rows, std::span<BodyMotion> motion, bool forward,
-                       NormSums& sums) {
+                       NormSums& sums, double omega) {
     const std::size_t n = rows.size();
-    for (std::size_t k = 0; k < n; ++k) update_contact<L>(rows[forward ? k : n - 1 - k], motion, sums);
+    for (std::size_t k = 0; k < n; ++k) update_contact<L>(rows[forward ? k : n - 1 - k], motion, sums, omega);
     sums.count += n;
 }
 
 /// One Gauss–Seidel sweep over a group, forward or backward.
 template <ContactLaw L>
-inline void sweep(ContactGroup<L>& g, std::span<BodyMotion> motion, bool forward, NormSums& sums) {
-    sweep_rows<L>(g.rows, motion, forward, sums);
+inline void sweep(ContactGroup<L>& g, std::span<BodyMotion> motion, bool forward, NormSums& sums, double omega) {
+    sweep_rows<L>(g.rows, motion, forward, sums, omega);
 }
 
 /// quad and maxm of one iteration's sums into `res`; whether they meet the tolerance.
@@ -155,9 +180,9 @@ inline bool converged_norms(const NormSums& sums, NlgsResult& res, const NlgsSet
 
 /// Backward sweeps over the groups, last group first.
 template <class G, class... Gs>
-inline void sweep_backward(std::span<BodyMotion> motion, NormSums& sums, G& g, Gs&... rest) {
-    if constexpr (sizeof...(Gs) > 0) sweep_backward(motion, sums, rest...);
-    sweep(g, motion, false, sums);
+inline void sweep_backward(std::span<BodyMotion> motion, NormSums& sums, double omega, G& g, Gs&... rest) {
+    if constexpr (sizeof...(Gs) > 0) sweep_backward(motion, sums, omega, rest...);
+    sweep(g, motion, false, sums, omega);
 }
 
 }  // namespace detail
@@ -268,9 +293,9 @@ NlgsResult nlgs(std::span<BodyMotion> motion, const NlgsSettings& s, G&... group
         const bool forward = (it % 2) == 0;
         if (forward) {
             using detail::sweep;  // other group types bring theirs (found by argument-dependent lookup)
-            (sweep(groups, motion, true, sums), ...);
+            (sweep(groups, motion, true, sums, s.relaxation), ...);
         } else {  // a true backward sweep: the groups in reverse order too
-            detail::sweep_backward(motion, sums, groups...);
+            detail::sweep_backward(motion, sums, s.relaxation, groups...);
         }
         res.iterations = it + 1;
         res.updates += contacts;

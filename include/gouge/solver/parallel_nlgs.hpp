@@ -166,7 +166,7 @@ NlgsResult strip_nlgs_impl(const StripSchedule& sched, int threads, std::span<Bo
         auto one = [&](auto& /*group*/, auto index) {
             constexpr std::size_t I = decltype(index)::value;
             using Law = std::tuple_element_t<I, std::tuple<L...>>;
-            detail::sweep_rows<Law>(std::get<I>(block_rows)[blk], lm, forward, mine);
+            detail::sweep_rows<Law>(std::get<I>(block_rows)[blk], lm, forward, mine, s.relaxation);
         };
         if (forward)
             detail::forward_each(one, groups...);
@@ -178,7 +178,7 @@ NlgsResult strip_nlgs_impl(const StripSchedule& sched, int threads, std::span<Bo
         detail::NormSums mine;
         if constexpr (with_images) {
             ImageContacts<ImageLaw> local_images{image_rows, height_slot};
-            sweep(local_images, lm, forward, mine);
+            sweep(local_images, lm, forward, mine, s.relaxation);
         }
         out[image_block] = mine;
     };

@@ -13,6 +13,7 @@ struct NlgsSettings {
     double tolerance = 1.666e-4;  ///< on the quad norm (maxm: 16 × tolerance)
     int max_iterations = 1000;    ///< iteration cap
     bool conjugate_gradient = false;  ///< NNCG acceleration of the sweeps (nlgs.hpp; serial, contact order)
+    double relaxation = 1.0;  ///< ω ∈ (0, 2) of the relaxed local update Π_K(R_old + ω (R_GS − R_old)) (nlgs.hpp)
 };
 
 /// β, the share of an overlap the gap term β g/h corrects in one step: the
@@ -41,6 +42,7 @@ struct StepSettings {
         require(overlap_correction >= 0.0 && overlap_correction <= 1.0, "step: the overlap correction must lie in [0, 1]");
         require(nlgs.tolerance > 0.0, "step: the solver tolerance must be positive");
         require(nlgs.max_iterations >= 1, "step: the iteration cap must be at least 1");
+        require(nlgs.relaxation > 0.0 && nlgs.relaxation < 2.0, "step: the relaxation must lie in (0, 2)");
         require(threads >= 1 && threads <= 256, "step: threads must lie in 1..256");
     }
 };
