@@ -114,7 +114,7 @@ TEST_CASE("NNCG-accelerated NLGS: a sheared cell's steps in fewer sweeps, to the
     CHECK(cg_error < 2.0 * plain_error);  // it stops on the same norms, after a sweep
 }
 
-TEST_CASE("Relaxed NLGS: the compaction ignores it; the shear's steps converge to the same accuracy", "[scene][shear]") {
+TEST_CASE("Relaxed NLGS: the compaction ignores it, and the shear's steps converge to the same accuracy", "[scene][shear]") {
     ShearCellSettings s;
     s.particles = 200;
     s.seed = 4;

@@ -71,7 +71,8 @@ struct RollingFriction {
 
     /// Exact solution of the 3×3 local problem. The two commonest cases, open
     /// and (stick, lock), have closed forms (the latter by the adjugate of W);
-    /// the others go through solve_by_fixed_cases.
+    /// when (stick, lock) exceeds a bound, the case that bound names is tried
+    /// next; the others go through solve_by_fixed_cases.
     [[nodiscard, gnu::always_inline]] static LocalVector<3> solve(const LocalProblem<3>& p) {
         if (p.b[0] >= 0.0) {  // open: the common case of a separating contact, no solve
             return {0.0, 0.0, 0.0};
@@ -88,12 +89,43 @@ struct RollingFriction {
             const double rt = -(B * bn + D * bt + E * bw) / det;
             const double m = -(C * bn + E * bt + F * bw) / det;
             const double eps = local_case_tolerance * std::max(-bn / a, rn);
-            if (rn >= -eps && std::abs(rt) <= p.mu * rn + eps && std::abs(m) <= p.roll_limit * rn + eps) {
-                return {rn, rt, m};
+            const bool slides = std::abs(rt) > p.mu * rn + eps, rolls = std::abs(m) > p.roll_limit * rn + eps;
+            if (rn >= -eps && !slides && !rolls) return {rn, rt, m};
+            // The bound that (stick, lock) exceeds names the likely case: the
+            // exceeded impulse saturates with its own sign (r_t > μ r_n: u_t < 0,
+            // Mode::negative). A guess that is admissible is a solution; the
+            // enumeration below stays for the rest.
+            if (rn > 0.0) {
+                const Mode t = !slides ? Mode::stick : rt > 0.0 ? Mode::negative : Mode::positive;
+                const Mode r = !rolls ? Mode::stick : m > 0.0 ? Mode::negative : Mode::positive;
+                LocalVector<3> R;
+                if (try_case(p, t, r, R)) return R;
             }
         }
         return solve_by_fixed_cases<3, cases[1], cases[2], cases[3], cases[4], cases[5], cases[6], cases[7], cases[8],
                                     cases[9]>(p);
+    }
+
+    /// Solves the closed case (t, r) into R; true when it is admissible.
+    [[nodiscard]] static bool try_case(const LocalProblem<3>& p, Mode t, Mode r, LocalVector<3>& R) {
+        auto attempt = [&]<LocalCase C>() {
+            return solve_fixed_case<3, C>(p, R) &&
+                   case_violation(p, R, local_velocity(p, R), C, LocalScales<3>(p)) <= local_case_tolerance;
+        };
+        auto with_rolling = [&]<Mode T>() {
+            switch (r) {
+                case Mode::stick: return attempt.template operator()<LocalCase{false, T, Mode::stick}>();
+                case Mode::positive: return attempt.template operator()<LocalCase{false, T, Mode::positive}>();
+                case Mode::negative: return attempt.template operator()<LocalCase{false, T, Mode::negative}>();
+            }
+            return false;
+        };
+        switch (t) {
+            case Mode::stick: return with_rolling.template operator()<Mode::stick>();
+            case Mode::positive: return with_rolling.template operator()<Mode::positive>();
+            case Mode::negative: return with_rolling.template operator()<Mode::negative>();
+        }
+        return false;
     }
 
     /// |R − Π_K(R − ρ Ũ)|² with Ũ = (ũ_n + μ_s|u_t| + μ_r|ℓ||w|, u_t, w).

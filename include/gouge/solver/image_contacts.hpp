@@ -69,8 +69,8 @@ void push_impulse(const ImageContacts<L>& g, const RowOf<L>& r, const LocalVecto
 }
 
 /// One Gauss–Seidel sweep over the image rows (found by nlgs()).
-template <ContactLaw L>
-void sweep(ImageContacts<L>& g, std::span<BodyMotion> motion, bool forward, detail::NormSums& sums, double omega) {
+template <ContactLaw L, detail::RelaxationPolicy X>
+void sweep(ImageContacts<L>& g, std::span<BodyMotion> motion, bool forward, detail::NormSums& sums, const X& relax) {
     auto& rows = g.group.rows;
     const std::size_t n = rows.size();
     BodyMotion& h = motion[g.height];
@@ -78,7 +78,7 @@ void sweep(ImageContacts<L>& g, std::span<BodyMotion> motion, bool forward, deta
         auto& r = rows[forward ? k : n - 1 - k];
         BodyMotion& a = motion[r.i];
         BodyMotion& b = motion[r.j];
-        const auto dR = detail::local_update<L>(r, a, detail::image_of(b, h), sums, omega);
+        const auto dR = detail::local_update<L>(r, a, detail::image_of(b, h), sums, relax);
         detail::apply_image_impulse(r, dR, a, b, h);
     }
     sums.count += n;

@@ -13,8 +13,8 @@
 //   quad = sqrt(Σ|ΔU|² / Σ|WR|²),  maxm = max|ΔU| / sqrt(Σ|WR|² / n).
 // The NLGS stops when quad < tol and maxm < 16 tol, or at the iteration cap.
 //
-// Over-relaxation (NlgsSettings::relaxation ω ≠ 1, block SOR as in Jourdan,
-// Alart & Jean 1998 and Erleben's projected Gauss–Seidel, 2007): the exact
+// Relaxation (NlgsSettings::relaxation ω ≠ 1; block successive
+// over-relaxation, the `relax` argument of LMGC90's NLGS): the exact
 // local solution R_GS is relaxed to Π_K(R_old + ω (R_GS − R_old)), the
 // projection onto the contact's cone keeping every iterate admissible (for
 // ω < 1 the point lies between two points of the convex cone: no projection);
@@ -97,6 +97,24 @@ inline LocalProblem<D> local_problem(const ContactRow<D, P>& r, const BodyMotion
     return p;
 }
 
+/// The plain update (ω = 1): a type of its own, so that the sweep's inner
+/// loop carries no relaxation code at all.
+struct NoRelaxation {};
+/// A relaxed update with ω ≠ 1.
+struct Relaxation {
+    double omega;
+};
+/// NoRelaxation or Relaxation.
+template <class X>
+concept RelaxationPolicy = std::same_as<X, NoRelaxation> || std::same_as<X, Relaxation>;
+
+/// f(NoRelaxation{}) when omega is 1, else f(Relaxation{omega}).
+template <class F>
+inline decltype(auto) with_relaxation(double omega, F&& f) {
+    if (omega == 1.0) return f(NoRelaxation{});
+    return f(Relaxation{omega});
+}
+
 /// A law whose cone has a projection (law/coulomb.hpp, law/rolling_friction.hpp).
 template <class L>
 concept ProjectingLaw = requires(const LocalVector<L::dofs>& R, const typename L::Parameters& k) {
@@ -104,14 +122,14 @@ concept ProjectingLaw = requires(const LocalVector<L::dofs>& R, const typename L
 };
 
 /// The exact local solve of one contact at the velocities of bodies a and b
-/// (b as row r sees it), relaxed by omega (1: none), its share of the norms;
+/// (b as row r sees it), relaxed by `relax`, its share of the norms;
 /// stores the new impulse in r and returns its change. The norms measure the
-/// exact solve's step R_GS − R_old, whatever omega: relaxation scales the
+/// exact solve's step R_GS − R_old, whatever ω: relaxation scales the
 /// step taken, not the residual the stopping test reads.
-template <ContactLaw L>
+template <ContactLaw L, RelaxationPolicy X>
 [[gnu::always_inline]] inline LocalVector<L::dofs> local_update(RowOf<L>& r, const BodyMotion& a,
                                                                 const BodyMotion& b, NormSums& sums,
-                                                                double omega) {
+                                                                const X& relax) {
     constexpr int D = L::dofs;
     const LocalProblem<D> p = local_problem(r, a, b);
     LocalVector<D> R = L::solve(p, r.law);
@@ -130,12 +148,10 @@ template <ContactLaw L>
     sums.dU2 += dU2;
     sums.WR2 += WR2;
     sums.max_dU2 = std::max(sums.max_dU2, dU2);
-    if constexpr (ProjectingLaw<L>) {
-        if (omega != 1.0) {
-            for (int q = 0; q < D; ++q) R[q] = r.R[q] + omega * dR[q];
-            if (omega > 1.0) R = L::project(R, r.law);  // below 1: between two points of the convex cone, in it
-            for (int q = 0; q < D; ++q) dR[q] = R[q] - r.R[q];
-        }
+    if constexpr (std::same_as<X, Relaxation> && ProjectingLaw<L>) {
+        for (int q = 0; q < D; ++q) R[q] = r.R[q] + relax.omega * dR[q];
+        if (relax.omega > 1.0) R = L::project(R, r.law);  // below 1: between two points of the convex cone, in it
+        for (int q = 0; q < D; ++q) dR[q] = R[q] - r.R[q];
     }
     r.R = R;
     return dR;
@@ -143,28 +159,28 @@ template <ContactLaw L>
 
 /// The exact local solve of one contact at the current velocities, its
 /// impulse change pushed into the two bodies, and its share of the norms.
-template <ContactLaw L>
+template <ContactLaw L, RelaxationPolicy X>
 [[gnu::always_inline]] inline void update_contact(RowOf<L>& r, std::span<BodyMotion> motion, NormSums& sums,
-                                                   double omega) {
+                                                   const X& relax) {
     BodyMotion& a = motion[r.i];
     BodyMotion& b = motion[r.j];
-    const LocalVector<L::dofs> dR = local_update<L>(r, a, b, sums, omega);
+    const LocalVector<L::dofs> dR = local_update<L>(r, a, b, sums, relax);
     apply_impulse(r, dR, a, b);
 }
 
-/// One Gauss–Seidel sweep over contact rows of law L, forward or backward, relaxed by omega.
-template <ContactLaw L>
+/// One Gauss–Seidel sweep over contact rows of law L, forward or backward, relaxed by `relax`.
+template <ContactLaw L, RelaxationPolicy X>
 inline void sweep_rows(std::vector<RowOf<L>>& rows, std::span<BodyMotion> motion, bool forward,
-                       NormSums& sums, double omega) {
+                       NormSums& sums, const X& relax) {
     const std::size_t n = rows.size();
-    for (std::size_t k = 0; k < n; ++k) update_contact<L>(rows[forward ? k : n - 1 - k], motion, sums, omega);
+    for (std::size_t k = 0; k < n; ++k) update_contact<L>(rows[forward ? k : n - 1 - k], motion, sums, relax);
     sums.count += n;
 }
 
 /// One Gauss–Seidel sweep over a group, forward or backward.
-template <ContactLaw L>
-inline void sweep(ContactGroup<L>& g, std::span<BodyMotion> motion, bool forward, NormSums& sums, double omega) {
-    sweep_rows<L>(g.rows, motion, forward, sums, omega);
+template <ContactLaw L, RelaxationPolicy X>
+inline void sweep(ContactGroup<L>& g, std::span<BodyMotion> motion, bool forward, NormSums& sums, const X& relax) {
+    sweep_rows<L>(g.rows, motion, forward, sums, relax);
 }
 
 /// quad and maxm of one iteration's sums into `res`; whether they meet the tolerance.
@@ -179,10 +195,10 @@ inline bool converged_norms(const NormSums& sums, NlgsResult& res, const NlgsSet
 }
 
 /// Backward sweeps over the groups, last group first.
-template <class G, class... Gs>
-inline void sweep_backward(std::span<BodyMotion> motion, NormSums& sums, double omega, G& g, Gs&... rest) {
-    if constexpr (sizeof...(Gs) > 0) sweep_backward(motion, sums, omega, rest...);
-    sweep(g, motion, false, sums, omega);
+template <RelaxationPolicy X, class G, class... Gs>
+inline void sweep_backward(std::span<BodyMotion> motion, NormSums& sums, const X& relax, G& g, Gs&... rest) {
+    if constexpr (sizeof...(Gs) > 0) sweep_backward(motion, sums, relax, rest...);
+    sweep(g, motion, false, sums, relax);
 }
 
 }  // namespace detail
@@ -291,12 +307,14 @@ NlgsResult nlgs(std::span<BodyMotion> motion, const NlgsSettings& s, G&... group
     for (int it = 0; it < s.max_iterations; ++it) {
         detail::NormSums sums;
         const bool forward = (it % 2) == 0;
-        if (forward) {
-            using detail::sweep;  // other group types bring theirs (found by argument-dependent lookup)
-            (sweep(groups, motion, true, sums, s.relaxation), ...);
-        } else {  // a true backward sweep: the groups in reverse order too
-            detail::sweep_backward(motion, sums, s.relaxation, groups...);
-        }
+        detail::with_relaxation(s.relaxation, [&](const auto& relax) {
+            if (forward) {
+                using detail::sweep;  // other group types bring theirs (found by argument-dependent lookup)
+                (sweep(groups, motion, true, sums, relax), ...);
+            } else {  // a true backward sweep: the groups in reverse order too
+                detail::sweep_backward(motion, sums, relax, groups...);
+            }
+        });
         res.iterations = it + 1;
         res.updates += contacts;
         if (detail::converged_norms(sums, res, s)) {

@@ -166,7 +166,9 @@ NlgsResult strip_nlgs_impl(const StripSchedule& sched, int threads, std::span<Bo
         auto one = [&](auto& /*group*/, auto index) {
             constexpr std::size_t I = decltype(index)::value;
             using Law = std::tuple_element_t<I, std::tuple<L...>>;
-            detail::sweep_rows<Law>(std::get<I>(block_rows)[blk], lm, forward, mine, s.relaxation);
+            detail::with_relaxation(s.relaxation, [&](const auto& relax) {
+                detail::sweep_rows<Law>(std::get<I>(block_rows)[blk], lm, forward, mine, relax);
+            });
         };
         if (forward)
             detail::forward_each(one, groups...);
@@ -178,7 +180,8 @@ NlgsResult strip_nlgs_impl(const StripSchedule& sched, int threads, std::span<Bo
         detail::NormSums mine;
         if constexpr (with_images) {
             ImageContacts<ImageLaw> local_images{image_rows, height_slot};
-            sweep(local_images, lm, forward, mine, s.relaxation);
+            detail::with_relaxation(s.relaxation,
+                                    [&](const auto& relax) { sweep(local_images, lm, forward, mine, relax); });
         }
         out[image_block] = mine;
     };
