@@ -85,7 +85,7 @@ inline void declare_options(CLI::App& app, Options& o) {
     app.add_flag("--conjugate-gradient", c.conjugate_gradient,
                  "NNCG-accelerated NLGS (Silcowitz et al. 2010; serial, contact order; docs/performance.md)");
     number(app, "relaxation", c.relaxation,
-           "omega of the over-relaxed NLGS update Pi_K(R_old + omega (R_GS - R_old)) of the shear (docs/method.md)",
+           "omega of the relaxed NLGS update Pi_K(R_old + omega (R_GS - R_old)) of the shear (docs/method.md)",
            1e-3, 1.999);
     number(app, "wall-mass", c.wall_mass, "mass of the top wall, or of the Lees-Edwards cell's height (0: rho L d)", 0.0, 1e12);
     number(app, "seed", c.seed, "random seed", 0, 9.2e18);

@@ -119,7 +119,7 @@ TEST_CASE("Relaxed NLGS: the compaction ignores it, and the shear's steps conver
     s.particles = 200;
     s.seed = 4;
     ShearCell<Disk, RollingFriction> plain(s, RollingFriction(0.4, 0.1));
-    s.relaxation = GENERATE(0.7, 1.3);
+    s.relaxation = 0.7;  // the projection of omega > 1 is checked by the unit test of the relaxed update
     INFO("relaxation " << s.relaxation);
     ShearCell<Disk, RollingFriction> relaxed(s, RollingFriction(0.4, 0.1));
     plain.compact();
@@ -131,16 +131,19 @@ TEST_CASE("Relaxed NLGS: the compaction ignores it, and the shear's steps conver
     plain.start_shear();
     relaxed.start_shear();
     auto run = [](auto& cell) {
-        double converged = 0.0, worst_error = 0.0;
+        double converged = 0.0, worst_error = 0.0, sweeps = 0.0;
         for (int k = 0; k < 60; ++k) {
             const auto c = cell.step();
             converged += c.report.solve.converged;
+            sweeps += c.report.solve.iterations;
             worst_error = std::max(worst_error, c.report.natural_map_error);
         }
-        return std::make_pair(converged, worst_error);
+        return std::make_tuple(converged, worst_error, sweeps);
     };
-    const auto [plain_converged, plain_error] = run(plain);
-    const auto [relaxed_converged, relaxed_error] = run(relaxed);
+    const auto [plain_converged, plain_error, plain_sweeps] = run(plain);
+    const auto [relaxed_converged, relaxed_error, relaxed_sweeps] = run(relaxed);
+    INFO("sweeps " << plain_sweeps << " against " << relaxed_sweeps);
+    CHECK(relaxed_sweeps != plain_sweeps);  // the relaxation reached the solver
     INFO("worst natural-map error " << plain_error << " against " << relaxed_error);
     INFO("steps converged " << plain_converged << " against " << relaxed_converged);
     CHECK(plain_converged >= 55.0);  // the first steps after the compaction may reach the cap

@@ -322,3 +322,54 @@ TEST_CASE("Polygons meeting vertex to vertex and across the periodic boundary", 
     CHECK(a.mass[0] * a.motion[0].vx + a.mass[1] * a.motion[1].vx == Approx(0.0).margin(1e-12));
 }
 
+
+TEST_CASE("Relaxed local update: R_old + omega (R_GS - R_old) projected on the cone, norms of the exact step",
+          "[solver][relaxation]") {
+    // one contact between bodies 0 and 1, normal +y, W = diag(1, 1), at the local
+    // velocity U = (-2, 0.5) with the impulse R_old = (1, 0)
+    RowOf<Coulomb> r;
+    r.i = 0;
+    r.j = 1;
+    r.law.mu = 0.4;
+    r.W = {1.0, 0.0, 0.0, 1.0};
+    r.bias = -2.0;
+    BodyMotion a, b;
+    a.vx = -0.5;  // u_t = n_x dv_y - n_y dv_x = 0.5
+    const std::array<double, 2> old{1.0, 0.0};
+    auto update = [&](double omega) {
+        RowOf<Coulomb> row = r;
+        row.R = old;
+        detail::NormSums sums;
+        const auto relaxed = detail::Relaxation{omega};
+        const auto dR = omega == 1.0 ? detail::local_update<Coulomb>(row, a, b, sums, detail::NoRelaxation{})
+                                     : detail::local_update<Coulomb>(row, a, b, sums, relaxed);
+        CHECK(dR[0] == Approx(row.R[0] - old[0]));
+        CHECK(dR[1] == Approx(row.R[1] - old[1]));
+        return std::make_pair(row.R, sums);
+    };
+    // b = U - W R_old = (-3, 0.5): U = b + W R = 0 at R_GS = (3, -0.5), inside the cone (0.5 <= 0.4 * 3)
+    const auto [exact, exact_sums] = update(1.0);
+    REQUIRE(exact[0] == Approx(3.0));
+    REQUIRE(exact[1] == Approx(-0.5));
+    const auto [half, half_sums] = update(0.5);
+    CHECK(half[0] == Approx(2.0));   // 1 + 0.5 (3 - 1)
+    CHECK(half[1] == Approx(-0.25));
+    CHECK(half_sums.dU2 == Approx(exact_sums.dU2));  // the norms read the exact step, not the relaxed one
+    CHECK(half_sums.WR2 == Approx(exact_sums.WR2));
+    const auto [over, over_sums] = update(1.9);
+    // R_old + 1.9 (R_GS - R_old) = (4.8, -0.95) lies inside the cone (0.95 <= 1.92): no change by the projection
+    CHECK(over[0] == Approx(4.8));
+    CHECK(over[1] == Approx(-0.95));
+    // from outside the cone, R_old = (1, 3): R_GS = (3, 1.2) slides, and R_old + 0.5 (R_GS - R_old)
+    // = (2, 2.1) would lie outside it too (2.1 > 0.8): the projection brings it back
+    RowOf<Coulomb> outside = r;
+    outside.R = {1.0, 3.0};
+    detail::NormSums sums;
+    (void)detail::local_update<Coulomb>(outside, a, b, sums, detail::Relaxation{0.5});
+    CHECK(std::abs(outside.R[1]) <= 0.4 * outside.R[0] + 1e-15);
+    StepSettings bad;
+    bad.nlgs.relaxation = 2.0;
+    CHECK_THROWS_WITH(bad.validate(), Catch::Contains("relaxation must lie in (0, 2)"));
+    bad.nlgs.relaxation = 0.0;
+    CHECK_THROWS_WITH(bad.validate(), Catch::Contains("relaxation"));
+}

@@ -6,7 +6,9 @@
 //   |m| ≤ μ_r |ℓ| r_n, w = 0 if |m| < μ_r |ℓ| r_n, m = −μ_r |ℓ| r_n sign(w) if w ≠ 0,
 // ℓ the branch vector. Exact local solve over the cases, in order: open;
 // then (tangential, rotational) = (stick, lock), (stick, roll±), (slide±, lock),
-// (slide±, roll±); the first admissible wins (see solve_by_fixed_cases).
+// (slide±, roll±); the first admissible wins (see solve_by_fixed_cases),
+// except that when (stick, lock) exceeds a bound the case that bound names is
+// tried first (see solve): where several cases are admissible, that one wins.
 #include <cmath>
 
 #include "gouge/core/error.hpp"

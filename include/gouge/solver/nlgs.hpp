@@ -16,9 +16,10 @@
 // Relaxation (NlgsSettings::relaxation ω ≠ 1; block successive
 // over-relaxation, the `relax` argument of LMGC90's NLGS): the exact
 // local solution R_GS is relaxed to Π_K(R_old + ω (R_GS − R_old)), the
-// projection onto the contact's cone keeping every iterate admissible (for
-// ω < 1 the point lies between two points of the convex cone: no projection);
-// laws without a projection (RoughWall) keep ω = 1.
+// projection onto the contact's cone keeping every iterate admissible (also
+// for ω < 1: R_old may lie outside the cone, after an NNCG extrapolation or a
+// warm start into a cone that shrank); laws without a projection (RoughWall)
+// keep ω = 1.
 #include <algorithm>
 #include <cmath>
 #include <concepts>
@@ -150,7 +151,7 @@ template <ContactLaw L, RelaxationPolicy X>
     sums.max_dU2 = std::max(sums.max_dU2, dU2);
     if constexpr (std::same_as<X, Relaxation> && ProjectingLaw<L>) {
         for (int q = 0; q < D; ++q) R[q] = r.R[q] + relax.omega * dR[q];
-        if (relax.omega > 1.0) R = L::project(R, r.law);  // below 1: between two points of the convex cone, in it
+        R = L::project(R, r.law);
         for (int q = 0; q < D; ++q) dR[q] = R[q] - r.R[q];
     }
     r.R = R;
