@@ -68,6 +68,22 @@ void check_cell(Law law, std::size_t n, double strain, bool restore, double over
     CHECK(*std::max_element(overlap.begin(), overlap.end()) < overlap_bound);
 }
 
+/// What the solver did over `steps` shear steps of a cell.
+struct SolverTally {
+    double sweeps = 0.0, converged = 0.0, worst_error = 0.0;  ///< sweeps, converged steps, worst natural-map error
+};
+template <class Cell>
+SolverTally shear_steps(Cell& cell, int steps) {
+    SolverTally t;
+    for (int k = 0; k < steps; ++k) {
+        const auto c = cell.step();
+        t.sweeps += c.report.solve.iterations;
+        t.converged += c.report.solve.converged;
+        t.worst_error = std::max(t.worst_error, c.report.natural_map_error);
+    }
+    return t;
+}
+
 }  // namespace
 
 TEST_CASE("Sheared disks (Coulomb): sigma_yy = sigma_n and sigma_xy = wall traction", "[scene][shear]") {
@@ -94,18 +110,8 @@ TEST_CASE("NNCG-accelerated NLGS: a sheared cell's steps in fewer sweeps, to the
     for (int k = 0; k < 100; ++k) plain.step();
     ShearCell<Disk, RollingFriction> accelerated = plain;  // the same state
     accelerated.set_conjugate_gradient(true);
-    auto run = [](auto& cell) {
-        double sweeps = 0.0, worst_error = 0.0, converged = 0.0;
-        for (int k = 0; k < 40; ++k) {
-            const auto c = cell.step();
-            sweeps += c.report.solve.iterations;
-            converged += c.report.solve.converged;
-            worst_error = std::max(worst_error, c.report.natural_map_error);
-        }
-        return std::make_tuple(sweeps, converged, worst_error);
-    };
-    const auto [plain_sweeps, plain_converged, plain_error] = run(plain);
-    const auto [cg_sweeps, cg_converged, cg_error] = run(accelerated);
+    const auto [plain_sweeps, plain_converged, plain_error] = shear_steps(plain, 40);
+    const auto [cg_sweeps, cg_converged, cg_error] = shear_steps(accelerated, 40);
     INFO("sweeps " << plain_sweeps << " against " << cg_sweeps << "; worst natural-map error " << plain_error
                    << " against " << cg_error);
     CHECK(plain_converged == 40.0);
@@ -130,18 +136,8 @@ TEST_CASE("Relaxed NLGS: the compaction ignores it, and the shear's steps conver
     }
     plain.start_shear();
     relaxed.start_shear();
-    auto run = [](auto& cell) {
-        double converged = 0.0, worst_error = 0.0, sweeps = 0.0;
-        for (int k = 0; k < 60; ++k) {
-            const auto c = cell.step();
-            converged += c.report.solve.converged;
-            sweeps += c.report.solve.iterations;
-            worst_error = std::max(worst_error, c.report.natural_map_error);
-        }
-        return std::make_tuple(converged, worst_error, sweeps);
-    };
-    const auto [plain_converged, plain_error, plain_sweeps] = run(plain);
-    const auto [relaxed_converged, relaxed_error, relaxed_sweeps] = run(relaxed);
+    const auto [plain_sweeps, plain_converged, plain_error] = shear_steps(plain, 60);
+    const auto [relaxed_sweeps, relaxed_converged, relaxed_error] = shear_steps(relaxed, 60);
     INFO("sweeps " << plain_sweeps << " against " << relaxed_sweeps);
     CHECK(relaxed_sweeps != plain_sweeps);  // the relaxation reached the solver
     INFO("worst natural-map error " << plain_error << " against " << relaxed_error);
