@@ -155,8 +155,9 @@ TEST_CASE("Lees-Edwards cell: sigma_yy held at sigma_n, sigma_xy = the traction 
 #ifdef GOUGE_SANITIZED
     s.strain = 0.25;  // under the sanitizers: the same code paths, too short for the statistics below
 #else
-    s.strain = 1.0;
+    s.strain = 2.2;
 #endif
+    s.strain_per_step = 4e-4;  // the profile's linearity needs strain to average over, not a fine step
     s.seed = 2;
     s.lees_edwards = true;
     ShearCell<Disk, Coulomb> cell(s, Coulomb(0.4));
@@ -187,9 +188,9 @@ TEST_CASE("Lees-Edwards cell: sigma_yy held at sigma_n, sigma_xy = the traction 
     CHECK(std::abs(m_syy.mean - s.pressure) < 3.0 * m_syy.sem + 0.01);
     CHECK(m_sxy.mean == Approx(m_tr.mean).epsilon(0.02));
     CHECK(m_sxy.mean / m_syy.mean < -0.15);  // a frictional packing resists shear
-    // the mean velocity profile: linear, v_x / V = xi - 1/2. At 200 particles over a strain of 0.8
-    // the wandering of the local shear rate leaves R^2 = 0.985; 0.999 needs a longer average
-    // (docs/accuracy.md: 1000 disks over a strain of 3)
+    // the mean velocity profile: linear, v_x / V = xi - 1/2, R^2 >= 0.99. The wandering of the local
+    // shear rate averages out over strain: at 200 particles R^2 was 0.985 over [0.2, 1] and is
+    // 0.9966 over [0.2, 2.2] (1000 disks over [3, 6]: 0.9990, docs/accuracy.md)
     const auto rows = profiles.rows();
     double sx = 0, sy = 0, sxx = 0, sxy2 = 0, syy2 = 0;
     for (const auto& r : rows) sx += r.xi, sy += r.vx_over_v, sxx += r.xi * r.xi, sxy2 += r.xi * r.vx_over_v;
@@ -202,7 +203,7 @@ TEST_CASE("Lees-Edwards cell: sigma_yy held at sigma_n, sigma_xy = the traction 
         syy2 += r.solid_fraction;
     }
     INFO("slope " << slope << " R2 " << 1.0 - ss_res / ss_tot);
-    CHECK(1.0 - ss_res / ss_tot >= 0.97);
+    CHECK(1.0 - ss_res / ss_tot >= 0.99);
     CHECK(slope == Approx(1.0).epsilon(0.15));
     // the images' parts fill the end classes: the classes' mean ν is the cell's (equal widths).
     // A class's ν is Σ_t area / Σ_t class area, and the height varies, so the cell's
