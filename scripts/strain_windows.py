@@ -5,7 +5,9 @@
         --window 1.5 --columns bulk_solid_fraction,bulk_q_over_p \
         --run walls-1000=out/w1000/timeseries.csv --run walls-2000=out/w2000/timeseries.csv > windows.csv
 
-For each run and each window [a, a + w) of strain from --from on, every column's
+For each run and each whole window [a, a + w) of strain from --from on (the
+last one also keeps the samples at its end; a partial window at the end of a
+run is left out, with a note on stderr), every column's
 mean and its standard error by block averaging (Flyvbjerg & Petersen 1989, the
 rule of gouge.block_average, which gouge-shear's summary.json uses), and
 whether the blocking found a plateau (if not, the error is a lower bound).
@@ -16,16 +18,34 @@ reference bands (--band COLUMN=MEAN,SEM,LABEL: mean ± 2 standard errors).
 """
 import argparse
 import csv
-import math
 import sys
 
 
 def read_series(path):
-    with open(path, newline="") as f:
-        rows = list(csv.DictReader(f))
+    try:
+        with open(path, newline="") as f:
+            rows = list(csv.DictReader(f))
+    except OSError as e:
+        sys.exit(f"strain_windows: cannot read {path}: {e.strerror}")
     if not rows:
         sys.exit(f"strain_windows: {path} has no rows")
+    if None in rows[-1].values():  # a row cut short (a run killed while writing elsewhere)
+        rows.pop()
     return rows
+
+
+def parse_band(spec, columns):
+    """COLUMN=MEAN,SEM,LABEL -> (column, mean, sem, label)."""
+    col, sep, rest = spec.partition("=")
+    parts = rest.split(",", 2)
+    if not sep or len(parts) != 3:
+        sys.exit(f"strain_windows: --band takes COLUMN=MEAN,SEM,LABEL, not '{spec}'")
+    if col not in columns:
+        sys.exit(f"strain_windows: --band names column '{col}', which is not in --columns")
+    try:
+        return col, float(parts[0]), float(parts[1]), parts[2]
+    except ValueError:
+        sys.exit(f"strain_windows: --band '{spec}': MEAN and SEM must be numbers")
 
 
 def main():
@@ -49,12 +69,10 @@ def main():
     import numpy as np
 
     columns = [c for c in args.columns.split(",") if c]
-    out = csv.writer(sys.stdout, lineterminator="\n")
-    header = ["run", "strain_from", "strain_to", "samples", "thickness"]
-    for c in columns:
-        header += [c, c + "_sem", c + "_plateau"]
-    out.writerow(header)
-    drawn = {}  # run -> column -> (centres, means, sems)
+    bands = [parse_band(b, columns) for b in args.band]
+    if bands and not args.plot:
+        sys.exit("strain_windows: --band is drawn only with --plot")
+    runs = []  # every input is read and checked before anything is written
     for spec in args.run:
         name, sep, path = spec.partition("=")
         if not sep or not name or not path:
@@ -63,9 +81,22 @@ def main():
         missing = [c for c in columns + ["strain", "thickness"] if c not in rows[0]]
         if missing:
             sys.exit(f"strain_windows: {path} has no column {', '.join(missing)}")
-        strain = np.array([float(r["strain"]) for r in rows])
+        runs.append((name, path, rows))
+    out = csv.writer(sys.stdout, lineterminator="\n")
+    header = ["run", "strain_from", "strain_to", "samples", "thickness"]
+    for c in columns:
+        header += [c, c + "_sem", c + "_plateau"]
+    out.writerow(header)
+    drawn = {}  # run -> column -> (centres, means, sems)
+    for name, path, rows in runs:
+        try:
+            strain = np.array([float(r["strain"]) for r in rows])
+        except ValueError:
+            sys.exit(f"strain_windows: {path}: a strain that is not a number")
         last = float(strain[-1])
-        slack = 0.01 * args.window  # a run ends within a step of its target strain
+        # a run's last sample lies within a sampling interval of its end
+        spacing = float(np.median(np.diff(strain))) if len(strain) > 1 else 0.0
+        slack = max(0.01 * args.window, 2.0 * spacing)
         k = 0
         while args.start + (k + 1) * args.window <= last + slack:
             a, b = args.start + k * args.window, args.start + (k + 1) * args.window
@@ -86,8 +117,12 @@ def main():
                 series = drawn.setdefault(name, {}).setdefault(c, ([], [], []))
                 series[0].append(0.5 * (a + b)), series[1].append(float(res["mean"])), series[2].append(float(res["sem"]))
             out.writerow(line)
+        end = args.start + k * args.window
+        if last - end > slack:
+            print(f"strain_windows: {name}: the samples after strain {end:g} (to {last:g}) fill no whole window",
+                  file=sys.stderr)
     if args.plot:
-        plot(args.plot, columns, drawn, args.band, args.window)
+        plot(args.plot, columns, drawn, bands, args.window)
 
 
 def plot(path, columns, drawn, bands, window):
@@ -97,15 +132,9 @@ def plot(path, columns, drawn, bands, window):
 
     fig, axes = plt.subplots(1, len(columns), figsize=(5.2 * len(columns), 4.0), squeeze=False)
     for ax, c in zip(axes[0], columns):
-        for spec in bands:
-            col, _, rest = spec.partition("=")
-            parts = rest.split(",", 2)
-            if col != c:
-                continue
-            if len(parts) != 3:
-                sys.exit(f"strain_windows: --band takes COLUMN=MEAN,SEM,LABEL, not '{spec}'")
-            m, e = float(parts[0]), float(parts[1])
-            ax.axhspan(m - 2 * e, m + 2 * e, color="0.85", label=parts[2] + " (± 2 s.e.)")
+        for col, m, e, label in bands:
+            if col == c:
+                ax.axhspan(m - 2 * e, m + 2 * e, color="0.85", label=label + " (± 2 s.e.)")
         for name, by_column in drawn.items():
             if c in by_column:
                 x, y, e = by_column[c]

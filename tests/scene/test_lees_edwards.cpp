@@ -157,7 +157,7 @@ TEST_CASE("Lees-Edwards cell: sigma_yy held at sigma_n, sigma_xy = the traction 
 #else
     s.strain = 2.2;
 #endif
-    s.strain_per_step = 4e-4;  // the profile's linearity needs strain to average over, not a fine step
+    s.strain_per_step = 4e-4;  // a coarser step buys the longer average at about the old cost
     s.seed = 2;
     s.lees_edwards = true;
     ShearCell<Disk, Coulomb> cell(s, Coulomb(0.4));
@@ -188,9 +188,9 @@ TEST_CASE("Lees-Edwards cell: sigma_yy held at sigma_n, sigma_xy = the traction 
     CHECK(std::abs(m_syy.mean - s.pressure) < 3.0 * m_syy.sem + 0.01);
     CHECK(m_sxy.mean == Approx(m_tr.mean).epsilon(0.02));
     CHECK(m_sxy.mean / m_syy.mean < -0.15);  // a frictional packing resists shear
-    // the mean velocity profile: linear, v_x / V = xi - 1/2, R^2 >= 0.99. The wandering of the local
-    // shear rate averages out over strain: at 200 particles R^2 was 0.985 over [0.2, 1] and is
-    // 0.9966 over [0.2, 2.2] (1000 disks over [3, 6]: 0.9990, docs/accuracy.md)
+    // the mean velocity profile: linear, v_x / V = xi - 1/2, R^2 >= 0.99. The local shear rate
+    // wanders, and a longer average is straighter: R^2 was 0.985 over [0.2, 1] at dgamma 2e-4 and
+    // is 0.9966 over [0.2, 2.2] at 4e-4 (1000 disks over [3, 6]: 0.9990, docs/accuracy.md)
     const auto rows = profiles.rows();
     double sx = 0, sy = 0, sxx = 0, sxy2 = 0, syy2 = 0;
     for (const auto& r : rows) sx += r.xi, sy += r.vx_over_v, sxx += r.xi * r.xi, sxy2 += r.xi * r.vx_over_v;
