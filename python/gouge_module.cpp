@@ -123,9 +123,11 @@ public:
         gouge::require(steps >= 1, "step: the number of steps must be at least 1");
         gouge::CellSample c;
         long iterations = 0;
+        double updates = 0.0;
         for (long k = 0; k < steps; ++k) {
             c = cell_.step();
             iterations += c.report.solve.iterations;
+            updates += static_cast<double>(c.report.solve.updates);
             if (k % 64 == 63 && PyErr_CheckSignals() != 0) throw py::error_already_set();
         }
         py::dict d;
@@ -134,6 +136,7 @@ public:
         d["thickness"] = c.thickness;
         d["iterations"] = c.report.solve.iterations;
         d["iterations_per_step"] = static_cast<double>(iterations) / static_cast<double>(steps);
+        d["updates_per_step"] = updates / static_cast<double>(steps);  // local solves (skipped contacts not counted)
         d["converged"] = c.report.solve.converged;
         d["max_overlap"] = c.report.max_overlap;
         d["natural_map_error"] = c.report.natural_map_error;
@@ -347,6 +350,7 @@ PYBIND11_MODULE(gouge, m) {
         .def_readwrite("max_iterations", &gouge::ShearCellSettings::max_iterations)
         .def_readwrite("conjugate_gradient", &gouge::ShearCellSettings::conjugate_gradient)
         .def_readwrite("relaxation", &gouge::ShearCellSettings::relaxation)
+        .def_readwrite("skip_open", &gouge::ShearCellSettings::skip_open)
         .def_readwrite("wall_mass", &gouge::ShearCellSettings::wall_mass)
         .def_readwrite("loose_fraction", &gouge::ShearCellSettings::loose_fraction)
         .def_readwrite("compaction_max_steps", &gouge::ShearCellSettings::compaction_max_steps)

@@ -4,7 +4,7 @@
 Usage: PYTHONPATH=build-release/python scripts/probe_tolerance.py MATERIAL
            [--particles 1000] [--strain 0.75] [--steps 50] [--tol 2e-5] [--cap 4000]
            [--strain-per-step 2e-4] [--prepare-tol 1.666e-4] [--prepare-cap 2000] [--walls]
-           [--relaxation 1.0] [--state FILE]
+           [--relaxation 1.0] [--skip-open 0] [--state FILE]
 
 A Lees-Edwards cell (the wall cell with --walls) of MATERIAL (disk0, disk01,
 octagon, square) is sheared to --strain at the default tolerance, saved, and
@@ -14,7 +14,8 @@ that state. Prints one JSON line: the fraction of
 steps that reached the tolerance, their mean iterations, the mean
 natural-map error and the seconds per step. A tolerance a whole run cannot
 afford is measured here on the steps of a steady state instead; so is a
-solver setting (--relaxation: the over-relaxation ω of the probe's NLGS).
+solver setting (--relaxation: the over-relaxation ω of the probe's NLGS;
+--skip-open: the longest run of sweeps an open contact sits out).
 With --state FILE the prepared state is kept in FILE and, when FILE exists,
 read from it instead of shearing again (it must come from the same MATERIAL,
 --particles and cell: the load refuses another cell), so that several
@@ -49,17 +50,20 @@ def main():
     ap.add_argument("--prepare-cap", type=int, default=2000, help="iteration cap of the shear to --strain")
     ap.add_argument("--walls", action="store_true", help="the wall cell instead of Lees-Edwards")
     ap.add_argument("--relaxation", type=float, default=1.0, help="over-relaxation of the probe's NLGS, in (0, 2)")
+    ap.add_argument("--skip-open", type=int, default=0, help="longest run of sweeps an open contact sits out (0: off)")
     ap.add_argument("--state", help="keep the prepared state in this file; read it if it exists")
     a = ap.parse_args()
     if not 0.0 < a.relaxation < 2.0:
         sys.exit("probe_tolerance.py: error: --relaxation must lie in (0, 2)")
+    if not 0 <= a.skip_open <= 4096:
+        sys.exit("probe_tolerance.py: error: --skip-open must lie in 0..4096")
     if min(a.steps, a.cap, a.prepare_cap) < 1 or a.particles < 2:
         sys.exit("probe_tolerance.py: error: --steps, --cap and --prepare-cap must be >= 1, --particles >= 2")
     if not min(a.tol, a.prepare_tol, a.strain, a.strain_per_step) > 0:
         sys.exit("probe_tolerance.py: error: --tol, --prepare-tol, --strain and --strain-per-step must be > 0")
     shape, sides, mu_r = MATERIALS[a.material]
 
-    def cell(tol, cap, prepare, relaxation=1.0):
+    def cell(tol, cap, prepare, relaxation=1.0, skip_open=0):
         s = gouge.ShearCellSettings()
         s.particles = a.particles
         s.lees_edwards = not a.walls
@@ -68,6 +72,7 @@ def main():
         s.tolerance = tol
         s.max_iterations = cap
         s.relaxation = relaxation
+        s.skip_open = skip_open
         s.compaction_tolerance = 1.666e-4  # the same packing whatever --tol
         c = gouge.ShearCell(s, shape=shape, sides=sides, mu_r=mu_r)
         if prepare:
@@ -84,7 +89,7 @@ def main():
             prepared.shear_to(a.strain)
             prepare_seconds = time.time() - t
             prepared.save_checkpoint(path)
-        probe = cell(a.tol, a.cap, False, a.relaxation)
+        probe = cell(a.tol, a.cap, False, a.relaxation, a.skip_open)
         try:
             probe.load_checkpoint(path)  # the saved state replaces the new cell's
         except gouge.Error as e:
@@ -96,9 +101,9 @@ def main():
     print(json.dumps({
         "material": a.material, "cell": "walls" if a.walls else "lees-edwards", "particles": a.particles,
         "strain": a.strain, "strain_per_step": a.strain_per_step, "prepare_tol": a.prepare_tol, "prepare_cap": a.prepare_cap, "tol": a.tol,
-        "cap": a.cap, "relaxation": a.relaxation, "steps": a.steps, "converged_fraction": sum(bool(r["converged"]) for r in reports) / a.steps,
+        "cap": a.cap, "relaxation": a.relaxation, "skip_open": a.skip_open, "steps": a.steps, "converged_fraction": sum(bool(r["converged"]) for r in reports) / a.steps,
         "mean_iterations": sum(its) / a.steps, "median_iterations": sorted(its)[len(its) // 2],
-        "max_iterations": max(its), "capped_steps": sum(i >= a.cap for i in its),
+        "max_iterations": max(its), "mean_updates": sum(r["updates_per_step"] for r in reports) / a.steps, "capped_steps": sum(i >= a.cap for i in its),
         "mean_natural_map_error": sum(r["natural_map_error"] for r in reports) / a.steps,
         "seconds_per_step": seconds / a.steps, "prepare_seconds": prepare_seconds}))
 

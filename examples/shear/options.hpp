@@ -87,6 +87,9 @@ inline void declare_options(CLI::App& app, Options& o) {
     number(app, "relaxation", c.relaxation,
            "omega of the relaxed NLGS update Pi_K(R_old + omega (R_GS - R_old)) of the shear (docs/method.md)",
            1e-3, 1.999);
+    number(app, "skip-open", c.skip_open,
+           "skip an open contact (R = 0) for 1, 2, 4, ... sweeps, at most this many (0: never; docs/performance.md)",
+           0, 4096);
     number(app, "wall-mass", c.wall_mass, "mass of the top wall, or of the Lees-Edwards cell's height (0: rho L d)", 0.0, 1e12);
     number(app, "seed", c.seed, "random seed", 0, 9.2e18);
     number(app, "threads", o.threads, "OpenMP threads of the NLGS strip sweep (any count gives the same trajectory)", 1, 64);

@@ -197,6 +197,7 @@ nlohmann::json summary_json(RunRecord& r, const Cell& cell) {
     j["max_iterations"] = s.max_iterations;
     j["conjugate_gradient"] = s.conjugate_gradient;
     j["relaxation"] = s.relaxation;
+    j["skip_open"] = s.skip_open;
     j["wall_mass"] = cell.wall_mass();
     j["seed"] = s.seed;
     j["threads"] = o.threads;

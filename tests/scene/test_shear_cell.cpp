@@ -6,6 +6,7 @@
 #include "gouge/analysis/steady_state.hpp"
 #include "gouge/scene/cell_measures.hpp"
 #include "gouge/scene/shear_cell.hpp"
+#include "gouge/scene/state_hash.hpp"
 
 using namespace gouge;
 
@@ -71,6 +72,7 @@ void check_cell(Law law, std::size_t n, double strain, bool restore, double over
 /// What the solver did over `steps` shear steps of a cell.
 struct SolverTally {
     double sweeps = 0.0, converged = 0.0, worst_error = 0.0;  ///< sweeps, converged steps, worst natural-map error
+    double updates = 0.0, skipped = 0.0;                      ///< local solves made and not made
 };
 template <class Cell>
 SolverTally shear_steps(Cell& cell, int steps) {
@@ -80,6 +82,12 @@ SolverTally shear_steps(Cell& cell, int steps) {
         t.sweeps += c.report.solve.iterations;
         t.converged += c.report.solve.converged;
         t.worst_error = std::max(t.worst_error, c.report.natural_map_error);
+        t.updates += static_cast<double>(c.report.solve.updates);
+        t.skipped += static_cast<double>(c.report.solve.skipped);
+        // every sweep either updated a contact or skipped it
+        const auto rows = cell.stepper().pair_contacts().size() + cell.stepper().wall_contacts().size();
+        REQUIRE(c.report.solve.updates + c.report.solve.skipped ==
+                rows * static_cast<std::size_t>(c.report.solve.iterations));
     }
     return t;
 }
@@ -110,8 +118,10 @@ TEST_CASE("NNCG-accelerated NLGS: a sheared cell's steps in fewer sweeps, to the
     for (int k = 0; k < 100; ++k) plain.step();
     ShearCell<Disk, RollingFriction> accelerated = plain;  // the same state
     accelerated.set_conjugate_gradient(true);
-    const auto [plain_sweeps, plain_converged, plain_error] = shear_steps(plain, 40);
-    const auto [cg_sweeps, cg_converged, cg_error] = shear_steps(accelerated, 40);
+    const SolverTally plain_tally = shear_steps(plain, 40);
+    const double plain_sweeps = plain_tally.sweeps, plain_converged = plain_tally.converged, plain_error = plain_tally.worst_error;
+    const SolverTally cg_tally = shear_steps(accelerated, 40);
+    const double cg_sweeps = cg_tally.sweeps, cg_converged = cg_tally.converged, cg_error = cg_tally.worst_error;
     INFO("sweeps " << plain_sweeps << " against " << cg_sweeps << "; worst natural-map error " << plain_error
                    << " against " << cg_error);
     CHECK(plain_converged == 40.0);
@@ -136,8 +146,10 @@ TEST_CASE("Relaxed NLGS: the compaction ignores it, and the shear's steps conver
     }
     plain.start_shear();
     relaxed.start_shear();
-    const auto [plain_sweeps, plain_converged, plain_error] = shear_steps(plain, 60);
-    const auto [relaxed_sweeps, relaxed_converged, relaxed_error] = shear_steps(relaxed, 60);
+    const SolverTally plain_tally = shear_steps(plain, 60);
+    const double plain_sweeps = plain_tally.sweeps, plain_converged = plain_tally.converged, plain_error = plain_tally.worst_error;
+    const SolverTally relaxed_tally = shear_steps(relaxed, 60);
+    const double relaxed_sweeps = relaxed_tally.sweeps, relaxed_converged = relaxed_tally.converged, relaxed_error = relaxed_tally.worst_error;
     INFO("sweeps " << plain_sweeps << " against " << relaxed_sweeps);
     CHECK(relaxed_sweeps != plain_sweeps);  // the relaxation reached the solver
     INFO("worst natural-map error " << plain_error << " against " << relaxed_error);
@@ -147,6 +159,34 @@ TEST_CASE("Relaxed NLGS: the compaction ignores it, and the shear's steps conver
     // the stopping test reads the exact solve's step, not the relaxed one: the same accuracy
     CHECK(relaxed_error < 2.0 * plain_error);
     CHECK(relaxed_error > 0.2 * plain_error);
+}
+
+TEST_CASE("Skipping open contacts: fewer local solves, to the same accuracy, on 1 and 2 threads", "[scene][shear]") {
+    ShearCellSettings s;
+    s.particles = 300;  // wide enough for the strips of the NLGS (4 or more)
+    s.seed = 4;
+    ShearCell<Disk, RollingFriction> plain(s, RollingFriction(0.4, 0.1));
+    plain.compact();
+    plain.start_shear();
+    for (int k = 0; k < 60; ++k) plain.step();
+    ShearCell<Disk, RollingFriction> skipping = plain;  // the same state
+    skipping.set_skip_open(64);
+    ShearCell<Disk, RollingFriction> two_threads = skipping;
+    two_threads.set_threads(2);
+    REQUIRE(strip_count(plain.width(), s.d_max + s.alert) >= 4);  // the solves run on the strips
+    const SolverTally p = shear_steps(plain, 40), k = shear_steps(skipping, 40), t = shear_steps(two_threads, 40);
+    INFO("updates " << p.updates << " against " << k.updates << " (" << k.skipped << " skipped); sweeps " << p.sweeps
+                    << " against " << k.sweeps << "; worst natural-map error " << p.worst_error << " against "
+                    << k.worst_error);
+    CHECK(p.skipped == 0.0);
+    CHECK(k.skipped > 0.0);
+    CHECK(k.updates < 0.9 * p.updates);
+    CHECK(k.converged >= p.converged - 1.0);
+    // a solve stops only on a sweep of every contact: the same stopping test, the same accuracy
+    CHECK(k.worst_error < 2.0 * p.worst_error);
+    // the skipping state is the rows' own: the same trajectory on any thread count
+    CHECK(gouge::state_hash(two_threads.system()) == gouge::state_hash(skipping.system()));
+    CHECK(t.updates == k.updates);
 }
 
 TEST_CASE("Shear cell settings: invalid values are refused with a sentence", "[scene]") {

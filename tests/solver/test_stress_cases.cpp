@@ -292,4 +292,53 @@ TEST_CASE("Strip NLGS: the blocks partition the contacts and 1 and 2 threads giv
     const int on_strips = iterations_to_tolerance(true), in_order = iterations_to_tolerance(false);
     INFO("iterations from one state: strips " << on_strips << ", contact order " << in_order);
     CHECK(on_strips < 1.5 * in_order);
+    // skipping open contacts (NlgsSettings::skip_open), in contact order and on the strips: every sweep
+    // updates or skips each row, fewer local solves, the same residual, the same bits on any thread count
+    struct Solved {
+        NlgsResult result;
+        double error = 0.0;
+        std::uint64_t hash = 0;
+    };
+    auto skipping = [&](int skip_open, int threads, bool strips) {
+        auto p = pairs;
+        auto w = walls;
+        auto m = sys.motion;
+        auto cold_start = [&](auto& group) {  // the step's velocities without its impulses, and no warm start
+            for (auto& row : group.rows) {
+                auto minus = row.R;
+                for (double& x : minus) x = -x;
+                detail::apply_impulse(row, minus, m[row.i], m[row.j]);
+                row.R = {};
+            }
+        };
+        cold_start(p);
+        cold_start(w);
+        NlgsSettings ns;
+        ns.max_iterations = 5000;
+        ns.skip_open = skip_open;
+        Solved out;
+        out.result = strips ? strip_nlgs(sched, threads, std::span<BodyMotion>(m), ns, p, w)
+                            : nlgs(std::span<BodyMotion>(m), ns, p, w);
+        REQUIRE(out.result.converged);
+        REQUIRE(out.result.updates + out.result.skipped ==
+                (p.size() + w.size()) * static_cast<std::size_t>(out.result.iterations));
+        out.error = natural_map_error(std::span<const BodyMotion>(m), p, w);
+        out.hash = fnv1a(m.data(), m.size() * sizeof(BodyMotion), fnv1a_basis);
+        for (const auto& row : p.rows) out.hash = fnv1a(row.R.data(), sizeof row.R, out.hash);
+        return out;
+    };
+    for (const bool strips : {false, true}) {
+        const Solved plain = skipping(0, 1, strips), skipped = skipping(64, 1, strips);
+        INFO((strips ? "strips" : "contact order") << ": updates " << plain.result.updates << " against "
+             << skipped.result.updates << " (" << skipped.result.skipped << " skipped), natural-map error "
+             << plain.error << " against " << skipped.error);
+        CHECK(plain.result.skipped == 0);
+        CHECK(skipped.result.skipped > 0);
+        CHECK(skipped.result.updates < plain.result.updates);
+        CHECK(skipped.error < 2.0 * plain.error);
+        if (strips) {
+            CHECK(skipping(64, 2, true).hash == skipped.hash);
+            CHECK(skipping(64, 3, true).hash == skipped.hash);
+        }
+    }
 }

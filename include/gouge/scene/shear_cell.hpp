@@ -61,6 +61,7 @@ struct ShearCellSettings {
     int max_iterations = 2000;       ///< NLGS iteration cap
     bool conjugate_gradient = false;  ///< NNCG-accelerated NLGS (solver/nlgs.hpp; serial, contact order)
     double relaxation = NlgsSettings{}.relaxation;  ///< ω of the shear's relaxed NLGS updates (solver/nlgs.hpp; the compaction: 1)
+    int skip_open = NlgsSettings{}.skip_open;  ///< longest run of sweeps an open contact sits out in the shear (0: off; the compaction: 0)
     double wall_mass = 0.0;          ///< top wall mass (or the Lees–Edwards height's); 0: ρ L d (one layer of grains)
     double loose_fraction = 0.5;     ///< solid fraction of the random placement
     int compaction_max_steps = 20000;  ///< cap on compaction steps
@@ -84,6 +85,7 @@ struct ShearCellSettings {
         require(loose_fraction > 0.05 && loose_fraction < 0.6, "shear cell: the loose fraction must lie in (0.05, 0.6)");
         require(overlap_correction >= 0.0 && overlap_correction <= 1.0, "shear cell: the overlap correction must lie in [0, 1]");
         require(relaxation > 0.0 && relaxation < 2.0, "shear cell: the relaxation must lie in (0, 2)");
+        require(skip_open >= 0 && skip_open <= 4096, "shear cell: skip-open must lie in 0..4096");
     }
 };
 
@@ -156,6 +158,7 @@ public:
         st.dt = compaction_dt * std::sqrt(s_.density / s_.pressure);  // independent of the shear's h
         st.nlgs.tolerance = s_.compaction_tolerance > 0.0 ? s_.compaction_tolerance : s_.tolerance;
         st.nlgs.relaxation = 1.0;  // the same packing whatever the shear's relaxation
+        st.nlgs.skip_open = 0;     // and whatever its skipping
         MoreauJean<S, Coulomb, RoughWall> stepper(Coulomb(0.0), RoughWall{}, st);
         const double v_cap = 0.25 * st.alert / st.dt;
         double window_sum = 0.0, previous_mean = -1.0;
@@ -278,6 +281,20 @@ public:
         s_.conjugate_gradient = on;
         stepper_->set_nlgs(step_settings().nlgs);
     }
+    /// Sets the NLGS threads of the shear (after start_shear; the trajectory does not depend on them).
+    void set_threads(int threads) {
+        require(stepper_.has_value(), "shear cell: set_threads needs start_shear first");
+        require(threads >= 1 && threads <= 256, "shear cell: threads must lie in 1..256");
+        s_.threads = threads;
+        stepper_->set_threads(threads);
+    }
+    /// Sets the longest run of sweeps an open contact sits out in the shear's NLGS (0: off; after start_shear).
+    void set_skip_open(int longest) {
+        require(stepper_.has_value(), "shear cell: set_skip_open needs start_shear first");
+        require(longest >= 0 && longest <= 4096, "shear cell: skip-open must lie in 0..4096");
+        s_.skip_open = longest;
+        stepper_->set_nlgs(step_settings().nlgs);
+    }
     /// The particles' contact law (its coefficients are the run's).
     [[nodiscard]] const PairLaw& law() const { return law_; }
 
@@ -307,6 +324,7 @@ private:
         st.nlgs.max_iterations = s_.max_iterations;
         st.nlgs.conjugate_gradient = s_.conjugate_gradient;
         st.nlgs.relaxation = s_.relaxation;
+        st.nlgs.skip_open = s_.skip_open;
         return st;
     }
 

@@ -68,9 +68,11 @@ void push_impulse(const ImageContacts<L>& g, const RowOf<L>& r, const LocalVecto
     detail::apply_image_impulse(r, dR, motion[r.i], motion[r.j], motion[g.height]);
 }
 
-/// One Gauss–Seidel sweep over the image rows (found by nlgs()).
-template <ContactLaw L, detail::RelaxationPolicy X>
-void sweep(ImageContacts<L>& g, std::span<BodyMotion> motion, bool forward, detail::NormSums& sums, const X& relax) {
+/// One Gauss–Seidel sweep over the image rows (found by nlgs()); they are
+/// never skipped (few, and every one loads the height).
+template <ContactLaw L, detail::RelaxationPolicy X, detail::SkippingPolicy Y = detail::NoSkipping>
+void sweep(ImageContacts<L>& g, std::span<BodyMotion> motion, bool forward, detail::NormSums& sums, const X& relax,
+           const Y& /*skip*/ = {}) {
     auto& rows = g.group.rows;
     const std::size_t n = rows.size();
     BodyMotion& h = motion[g.height];

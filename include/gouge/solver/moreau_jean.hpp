@@ -95,6 +95,8 @@ public:
     [[nodiscard]] const StepSettings& settings() const { return settings_; }
     /// Replaces the NLGS settings (tolerance, cap, acceleration) from the next step on.
     void set_nlgs(const NlgsSettings& s) { settings_.nlgs = s; settings_.validate(); }
+    /// Sets the OpenMP threads of the strip sweep (the trajectory does not depend on them).
+    void set_threads(int threads) { settings_.threads = threads; settings_.validate(); }
 
     /// What the next step needs of this one (the keys and impulses of its
     /// contacts, for the warm start), written for a checkpoint.

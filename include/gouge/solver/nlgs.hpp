@@ -20,9 +20,22 @@
 // for ω < 1: R_old may lie outside the cone, after an NNCG extrapolation or a
 // warm start into a cone that shrank); laws without a projection (RoughWall)
 // keep ω = 1.
+//
+// Skipping open contacts (NlgsSettings::skip_open = S > 0; the idea is that
+// of LMGC90's NLGS, the schedule gouge's own): every skip_interval sweeps a
+// row list chooses its active rows again; a contact whose impulse is zero
+// after an interval of updates (open) sits out the next 1, 2, 4, … intervals,
+// at most S sweeps; a contact with a nonzero impulse is active. A sweep that
+// meets the tolerance while some contact sat out is not the last: the next
+// sweep updates every contact and must meet the tolerance itself, so a solve
+// stops only on a sweep of every contact, and the stopping test means what it
+// means without skipping. The runs live in the rows, rebuilt every step, and
+// advance the same way on any thread count.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <concepts>
+#include <cstdint>
 #include <type_traits>
 #include <cstddef>
 #include <optional>
@@ -42,7 +55,8 @@ struct NlgsResult {
     bool converged = false;   ///< tolerance reached before the cap
     double quad = 0.0;        ///< last quad norm
     double maxm = 0.0;        ///< last maxm norm
-    std::size_t updates = 0;  ///< local solves made (contacts × iterations)
+    std::size_t updates = 0;  ///< local solves made (contacts × iterations, less the skipped)
+    std::size_t skipped = 0;  ///< local solves not made: open contacts sitting out (NlgsSettings::skip_open)
 };
 
 namespace detail {
@@ -50,7 +64,17 @@ namespace detail {
 /// Running sums of one iteration's convergence norms.
 struct NormSums {
     double dU2 = 0.0, WR2 = 0.0, max_dU2 = 0.0;
-    std::size_t count = 0;
+    std::size_t count = 0;    ///< rows of the sweep, skipped or not
+    std::size_t skipped = 0;  ///< of which sat out (open, NlgsSettings::skip_open)
+
+    /// Adds another block's sums (in block order, so that totals do not depend on the thread count).
+    void add(const NormSums& o) {
+        dU2 += o.dU2;
+        WR2 += o.WR2;
+        max_dU2 = std::max(max_dU2, o.max_dU2);
+        count += o.count;
+        skipped += o.skipped;
+    }
 };
 
 /// Local velocity (ũ_n, u_t[, w]) of row r from the current body velocities.
@@ -169,19 +193,113 @@ template <ContactLaw L, RelaxationPolicy X>
     apply_impulse(r, dR, a, b);
 }
 
-/// One Gauss–Seidel sweep over contact rows of law L, forward or backward, relaxed by `relax`.
-template <ContactLaw L, RelaxationPolicy X>
+/// Every contact updated on every sweep (skip_open = 0): a type of its
+/// own, so that the plain sweep carries no skipping code.
+struct NoSkipping {};
+
+/// Sweeps between two rebuilds of a row list's active rows under skipping.
+inline constexpr int skip_interval = 4;
+
+/// Open contacts sit out runs of whole intervals of skip_interval sweeps. On
+/// a `rebuild` sweep the row list's active rows are chosen again (into
+/// `*active`, kept by the caller for that row list): a row whose impulse is
+/// nonzero is active; an open row that was active sits out the next 1, 2, 4,
+/// … intervals, at most `longest`; `initial` (the solve's first sweep) makes
+/// every row active without starting a run (no row has been solved yet);
+/// `full` makes every row active for this sweep. The runs live in the rows.
+struct Skipping {
+    std::uint16_t longest;  ///< in intervals
+    bool rebuild, initial, full;
+    std::vector<std::uint32_t>* active;
+};
+/// NoSkipping or Skipping.
+template <class Y>
+concept SkippingPolicy = std::same_as<Y, NoSkipping> || std::same_as<Y, Skipping>;
+
+/// The state of a skipping solve from one sweep to the next (the same on every thread).
+struct SkipClock {
+    int sweep = 0;      ///< sweeps made
+    bool full = false;  ///< this sweep updates every row (the previous one met the tolerance with rows out)
+    bool after_full = false;
+    /// The policy of this sweep for the row list whose active rows are `active`.
+    [[nodiscard]] Skipping policy(int skip_open, std::vector<std::uint32_t>& active) const {
+        const int intervals = std::max(1, (skip_open + skip_interval - 1) / skip_interval);
+        return Skipping{static_cast<std::uint16_t>(intervals), sweep % skip_interval == 0 || full || after_full,
+                        sweep == 0, full, &active};
+    }
+    /// After a sweep: whether it ends the solve, given that its norms met the tolerance (`met`).
+    bool advance(bool met, std::size_t skipped) {
+        ++sweep;
+        after_full = full;
+        full = met && skipped > 0;  // met with rows out: one more sweep, of every row
+        return met && skipped == 0;
+    }
+};
+
+/// f(x, y) with x the relaxation policy of ω and y NoSkipping (skip_open = 0)
+/// or `skipping()`, the Skipping policy of the row list at hand.
+template <class F, class P>
+inline decltype(auto) with_policies(const NlgsSettings& s, P&& skipping, F&& f) {
+    return with_relaxation(s.relaxation, [&](const auto& relax) -> decltype(auto) {
+        if (s.skip_open == 0) return f(relax, NoSkipping{});
+        return f(relax, skipping());
+    });
+}
+
+/// Chooses the active rows of a row list for the interval that starts (see Skipping).
+template <int D, class P>
+inline void rebuild_active(std::vector<ContactRow<D, P>>& rows, const Skipping& skip) {
+    std::vector<std::uint32_t>& active = *skip.active;
+    active.resize(rows.size());
+    std::size_t m = 0;
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+        ContactRow<D, P>& r = rows[k];
+        bool open = true;
+        for (double x : r.R) open = open && x == 0.0;
+        if (!open) {  // loaded (or closed during a full sweep): active
+            r.skip_period = r.skip_left = 0;
+        } else if (r.skip_left == 0) {  // open after an interval of updates: a run of twice the last
+            if (!skip.initial) {
+                r.skip_period = static_cast<std::uint16_t>(
+                    std::min<unsigned>(skip.longest, r.skip_period == 0 ? 1u : 2u * r.skip_period));
+                r.skip_left = r.skip_period;
+            }
+        } else {
+            --r.skip_left;
+        }
+        active[m] = static_cast<std::uint32_t>(k);
+        m += (r.skip_left == 0 || skip.full) ? 1 : 0;  // branch-free: the list is rebuilt often
+    }
+    active.resize(m);
+}
+
+/// One Gauss–Seidel sweep over contact rows of law L, forward or backward,
+/// relaxed by `relax`, open contacts skipped by `skip`.
+///
+/// With skipping, the rows sweep through their list of active rows, chosen
+/// every skip_interval sweeps: a test per row on whether it sits out costs a
+/// branch misprediction about as dear as the update it saves.
+template <ContactLaw L, RelaxationPolicy X, SkippingPolicy Y = NoSkipping>
 inline void sweep_rows(std::vector<RowOf<L>>& rows, std::span<BodyMotion> motion, bool forward,
-                       NormSums& sums, const X& relax) {
+                       NormSums& sums, const X& relax, const Y& skip = {}) {
     const std::size_t n = rows.size();
-    for (std::size_t k = 0; k < n; ++k) update_contact<L>(rows[forward ? k : n - 1 - k], motion, sums, relax);
+    if constexpr (std::same_as<Y, NoSkipping>) {
+        for (std::size_t k = 0; k < n; ++k) update_contact<L>(rows[forward ? k : n - 1 - k], motion, sums, relax);
+    } else {
+        if (skip.rebuild || skip.active->size() > n) rebuild_active(rows, skip);
+        const std::vector<std::uint32_t>& active = *skip.active;
+        const std::size_t m = active.size();
+        for (std::size_t q = 0; q < m; ++q) update_contact<L>(rows[active[forward ? q : m - 1 - q]], motion, sums, relax);
+        sums.skipped += n - m;
+    }
     sums.count += n;
 }
 
 /// One Gauss–Seidel sweep over a group, forward or backward.
-template <ContactLaw L, RelaxationPolicy X>
-inline void sweep(ContactGroup<L>& g, std::span<BodyMotion> motion, bool forward, NormSums& sums, const X& relax) {
-    sweep_rows<L>(g.rows, motion, forward, sums, relax);
+template <ContactLaw L, RelaxationPolicy X, SkippingPolicy Y = NoSkipping>
+inline void sweep(ContactGroup<L>& g, std::span<BodyMotion> motion, bool forward, NormSums& sums, const X& relax,
+                  const Y& skip = {}) {
+    sweep_rows<L>(g.rows, motion, forward, sums, relax, skip);
 }
 
 /// quad and maxm of one iteration's sums into `res`; whether they meet the tolerance.
@@ -193,13 +311,6 @@ inline bool converged_norms(const NormSums& sums, NlgsResult& res, const NlgsSet
         res.quad = res.maxm = sums.dU2 > 0.0 ? INFINITY : 0.0;
     }
     return res.quad < s.tolerance && res.maxm < 16.0 * s.tolerance;
-}
-
-/// Backward sweeps over the groups, last group first.
-template <RelaxationPolicy X, class G, class... Gs>
-inline void sweep_backward(std::span<BodyMotion> motion, NormSums& sums, const X& relax, G& g, Gs&... rest) {
-    if constexpr (sizeof...(Gs) > 0) sweep_backward(motion, sums, relax, rest...);
-    sweep(g, motion, false, sums, relax);
 }
 
 }  // namespace detail
@@ -305,20 +416,35 @@ NlgsResult nlgs(std::span<BodyMotion> motion, const NlgsSettings& s, G&... group
     }
     std::optional<detail::ConjugateGradient<G...>> cg;
     if (s.conjugate_gradient) cg.emplace(groups...);
+    detail::SkipClock clock;
+    std::array<std::vector<std::uint32_t>, sizeof...(G)> active;  // each group's active rows under skipping
     for (int it = 0; it < s.max_iterations; ++it) {
         detail::NormSums sums;
         const bool forward = (it % 2) == 0;
-        detail::with_relaxation(s.relaxation, [&](const auto& relax) {
-            if (forward) {
+        auto sweep_all = [&]<std::size_t... I>(std::index_sequence<I...>) {
+            detail::with_relaxation(s.relaxation, [&](const auto& relax) {
                 using detail::sweep;  // other group types bring theirs (found by argument-dependent lookup)
-                (sweep(groups, motion, true, sums, relax), ...);
-            } else {  // a true backward sweep: the groups in reverse order too
-                detail::sweep_backward(motion, sums, relax, groups...);
-            }
-        });
+                auto one = [&](auto& g, std::vector<std::uint32_t>& list) {
+                    if (s.skip_open == 0)
+                        sweep(g, motion, forward, sums, relax, detail::NoSkipping{});
+                    else
+                        sweep(g, motion, forward, sums, relax, clock.policy(s.skip_open, list));
+                };
+                if (forward) {
+                    (one(groups, active[I]), ...);
+                } else {  // a true backward sweep: the groups in reverse order too
+                    constexpr std::size_t n = sizeof...(G);
+                    auto tied = std::forward_as_tuple(groups...);
+                    ((one(std::get<n - 1 - I>(tied), active[n - 1 - I])), ...);
+                }
+            });
+        };
+        sweep_all(std::index_sequence_for<G...>{});
         res.iterations = it + 1;
-        res.updates += contacts;
-        if (detail::converged_norms(sums, res, s)) {
+        res.updates += contacts - sums.skipped;
+        res.skipped += sums.skipped;
+        const bool met = detail::converged_norms(sums, res, s);
+        if (clock.advance(met, sums.skipped)) {
             res.converged = true;
             break;
         }

@@ -16,7 +16,9 @@
 // spins briefly, then sleeps; it spins less when threads outnumber the
 // cores). Without OpenMP the same code runs on one thread.
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <tuple>
 #include <type_traits>
 #include <vector>
@@ -160,14 +162,19 @@ NlgsResult strip_nlgs_impl(const StripSchedule& sched, int threads, std::span<Bo
     for (const auto& list : sched.serial) has_serial = has_serial || !list.empty();
     std::vector<detail::NormSums> sums[2] = {std::vector<detail::NormSums>(image_block + 1),
                                              std::vector<detail::NormSums>(image_block + 1)};
+    // [group][flat block]: the active rows of each row list under skipping (NlgsSettings::skip_open)
+    std::array<std::vector<std::vector<std::uint32_t>>, sizeof...(L)> block_active;
+    for (auto& a : block_active) a.resize(s.skip_open > 0 ? serial_block + 1 : 0);
     // one thread's sweep over flat block `blk`, into that block's sums
-    auto sweep_block = [&](std::size_t blk, bool forward, std::vector<detail::NormSums>& out) {
+    auto sweep_block = [&](std::size_t blk, bool forward, const detail::SkipClock& clock,
+                           std::vector<detail::NormSums>& out) {
         detail::NormSums mine;
         auto one = [&](auto& /*group*/, auto index) {
             constexpr std::size_t I = decltype(index)::value;
             using Law = std::tuple_element_t<I, std::tuple<L...>>;
-            detail::with_relaxation(s.relaxation, [&](const auto& relax) {
-                detail::sweep_rows<Law>(std::get<I>(block_rows)[blk], lm, forward, mine, relax);
+            auto skipping = [&] { return clock.policy(s.skip_open, block_active[I][blk]); };
+            detail::with_policies(s, skipping, [&](const auto& relax, const auto& skip) {
+                detail::sweep_rows<Law>(std::get<I>(block_rows)[blk], lm, forward, mine, relax, skip);
             });
         };
         if (forward)
@@ -187,12 +194,13 @@ NlgsResult strip_nlgs_impl(const StripSchedule& sched, int threads, std::span<Bo
     };
     auto one_thread = [&](int t, int team) {  // team: the threads OpenMP gave (at most T)
         NlgsResult mine;
+        detail::SkipClock clock;  // every thread advances it from the same sums
         auto sweep_phase = [&](int p, bool forward, std::vector<detail::NormSums>& out) {
             const auto [from, to] = detail::block_share(sched.block_count(p), t, team);
             if (forward)
-                for (std::size_t k = from; k < to; ++k) sweep_block(first[p] + k, true, out);
+                for (std::size_t k = from; k < to; ++k) sweep_block(first[p] + k, true, clock, out);
             else
-                for (std::size_t k = to; k-- > from;) sweep_block(first[p] + k, false, out);
+                for (std::size_t k = to; k-- > from;) sweep_block(first[p] + k, false, clock, out);
         };
         auto barrier = [] {
 #ifdef _OPENMP
@@ -208,14 +216,14 @@ NlgsResult strip_nlgs_impl(const StripSchedule& sched, int threads, std::span<Bo
                     if (p < 2 || has_serial) barrier();
                 }
                 if (has_serial && t == 0) {
-                    sweep_block(serial_block, true, out);
+                    sweep_block(serial_block, true, clock, out);
                     sweep_images(true, out);
                 }
             } else {
                 if (has_serial) {
                     if (t == 0) {
                         sweep_images(false, out);
-                        sweep_block(serial_block, false, out);
+                        sweep_block(serial_block, false, clock, out);
                     }
                     barrier();
                 }
@@ -226,15 +234,12 @@ NlgsResult strip_nlgs_impl(const StripSchedule& sched, int threads, std::span<Bo
             }
             barrier();  // the iteration is over: everyone reads the same sums
             detail::NormSums total;
-            for (const auto& x : out) {  // in block order: independent of T
-                total.dU2 += x.dU2;
-                total.WR2 += x.WR2;
-                total.max_dU2 = std::max(total.max_dU2, x.max_dU2);
-                total.count += x.count;
-            }
+            for (const auto& x : out) total.add(x);  // in block order: independent of T
             mine.iterations = it + 1;
-            mine.updates += contacts;
-            if (detail::converged_norms(total, mine, s)) {
+            mine.updates += contacts - total.skipped;
+            mine.skipped += total.skipped;
+            const bool met = detail::converged_norms(total, mine, s);
+            if (clock.advance(met, total.skipped)) {
                 mine.converged = true;
                 break;
             }

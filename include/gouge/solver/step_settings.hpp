@@ -14,6 +14,7 @@ struct NlgsSettings {
     int max_iterations = 1000;    ///< iteration cap
     bool conjugate_gradient = false;  ///< NNCG acceleration of the sweeps (nlgs.hpp; serial, contact order)
     double relaxation = 1.0;  ///< ω ∈ (0, 2) of the relaxed local update Π_K(R_old + ω (R_GS − R_old)) (nlgs.hpp)
+    int skip_open = 0;  ///< 0: off; else the longest run of sweeps an open contact (R = 0) sits out (nlgs.hpp)
 };
 
 /// β, the share of an overlap the gap term β g/h corrects in one step: the
@@ -43,6 +44,7 @@ struct StepSettings {
         require(nlgs.tolerance > 0.0, "step: the solver tolerance must be positive");
         require(nlgs.max_iterations >= 1, "step: the iteration cap must be at least 1");
         require(nlgs.relaxation > 0.0 && nlgs.relaxation < 2.0, "step: the relaxation must lie in (0, 2)");
+        require(nlgs.skip_open >= 0 && nlgs.skip_open <= 4096, "step: skip-open must lie in 0..4096");
         require(threads >= 1 && threads <= 256, "step: threads must lie in 1..256");
     }
 };
