@@ -357,6 +357,7 @@ PYBIND11_MODULE(gouge, m) {
         .def_readwrite("compaction_tolerance", &gouge::ShearCellSettings::compaction_tolerance)
         .def_readwrite("seed", &gouge::ShearCellSettings::seed)
         .def_readwrite("threads", &gouge::ShearCellSettings::threads)
+        .def_readwrite("max_strips", &gouge::ShearCellSettings::max_strips)
         .def_readwrite("lees_edwards", &gouge::ShearCellSettings::lees_edwards)
         .def("validate", &gouge::ShearCellSettings::validate, "raises gouge.Error naming the first invalid setting");
 

@@ -43,11 +43,11 @@ if(TARGET gouge-shear)
   # alike on every build (and with the recorded hash on the reference build)
   add_test(NAME determinism.state_hash_2_threads COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gouge-shear>
            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/determinism-2 -DREFERENCE_BUILD=${reference_build} -DTHREADS=2
-           -DRECORDED=f8735fe71df828b0 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.cmake)
+           -DRECORDED=c1744a0ea33cf180 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.cmake)
   set_tests_properties(determinism.state_hash_2_threads PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=passive")
   add_test(NAME determinism.state_hash COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gouge-shear>
            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/determinism -DREFERENCE_BUILD=${reference_build} -DTHREADS=1
-           -DRECORDED=f8735fe71df828b0 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.cmake)
+           -DRECORDED=c1744a0ea33cf180 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.cmake)
   add_test(NAME physics.bands COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/physics_bands.sh $<TARGET_FILE:gouge-shear>
            ${CMAKE_CURRENT_SOURCE_DIR}/data/physics_bands.json ${CMAKE_CURRENT_BINARY_DIR}/physics-bands)
   add_test(NAME cli.small_run_lees_edwards COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gouge-shear>

@@ -87,6 +87,9 @@ inline void declare_options(CLI::App& app, Options& o) {
     number(app, "relaxation", c.relaxation,
            "omega of the relaxed NLGS update Pi_K(R_old + omega (R_GS - R_old)) of the shear (docs/method.md)",
            1e-3, 1.999);
+    number(app, "max-strips", c.max_strips,
+           "at most this many strips of the NLGS sweep, a multiple of 4 (fewer strips, fewer boundaries; the "
+           "trajectory depends on it, not on --threads)", 4, 64);
     number(app, "skip-open", c.skip_open,
            "skip an open contact (R = 0) for 1, 2, 4, ... sweeps, at most this many (0: never; docs/performance.md)",
            0, 4096);
@@ -142,6 +145,7 @@ inline void finish_options(CLI::App& app, Options& o) {
     if (o.profile_classes != 0 && o.profile_classes < 3)
         throw UsageError(fmt::format("--profile-classes: {} is too few (0: automatic, or at least 3)",
                                             o.profile_classes));
+    if (c.max_strips % 4 != 0) throw UsageError(fmt::format("--max-strips: {} is not a multiple of 4", c.max_strips));
     if (c.conjugate_gradient && o.threads > 1)
         throw UsageError(fmt::format("--threads {}: --conjugate-gradient solves on one thread; run it with --threads 1",
                                      o.threads));

@@ -61,13 +61,15 @@ struct ShearCellSettings {
     int max_iterations = 2000;       ///< NLGS iteration cap
     bool conjugate_gradient = false;  ///< NNCG-accelerated NLGS (solver/nlgs.hpp; serial, contact order)
     double relaxation = NlgsSettings{}.relaxation;  ///< ω of the shear's relaxed NLGS updates (solver/nlgs.hpp; the compaction: 1)
-    int skip_open = NlgsSettings{}.skip_open;  ///< longest run of sweeps an open contact sits out in the shear (0: off; the compaction: 0)
+    int skip_open = 64;  ///< longest run of sweeps an open contact sits out in the shear (0: off; the compaction: 0;
+                         ///< chosen in docs/performance.md, "Skipping open contacts")
     double wall_mass = 0.0;          ///< top wall mass (or the Lees–Edwards height's); 0: ρ L d (one layer of grains)
     double loose_fraction = 0.5;     ///< solid fraction of the random placement
     int compaction_max_steps = 20000;  ///< cap on compaction steps
     double compaction_tolerance = 0.0;  ///< NLGS tolerance of the compaction; 0: `tolerance`
     std::uint64_t seed = 1;          ///< random seed
     int threads = 1;                 ///< NLGS threads of the shear (the compaction is serial)
+    int max_strips = StepSettings{}.max_strips;  ///< at most this many strips of the NLGS sweep (a multiple of 4 in 4..64)
     bool lees_edwards = false;       ///< a wall-free Lees–Edwards cell instead of rough walls
 
     /// Throws gouge::Error naming the first invalid setting.
@@ -86,6 +88,8 @@ struct ShearCellSettings {
         require(overlap_correction >= 0.0 && overlap_correction <= 1.0, "shear cell: the overlap correction must lie in [0, 1]");
         require(relaxation > 0.0 && relaxation < 2.0, "shear cell: the relaxation must lie in (0, 2)");
         require(skip_open >= 0 && skip_open <= 4096, "shear cell: skip-open must lie in 0..4096");
+        require(max_strips >= 4 && max_strips <= 64 && max_strips % 4 == 0,
+                "shear cell: max-strips must be a multiple of 4 in 4..64");
     }
 };
 
@@ -319,6 +323,7 @@ private:
         st.theta = s_.theta;
         st.overlap_correction = s_.overlap_correction;
         st.threads = s_.threads;
+        st.max_strips = s_.max_strips;
         st.alert = s_.alert;
         st.nlgs.tolerance = s_.tolerance;
         st.nlgs.max_iterations = s_.max_iterations;

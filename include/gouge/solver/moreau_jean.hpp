@@ -248,7 +248,7 @@ private:
         }
         double reach = 0.0;
         for (double b : bound_) reach = std::max(reach, b);
-        const int strips = settings_.strips ? strip_count(sys.box.width, 2.0 * reach + settings_.alert) : 0;
+        const int strips = settings_.strips ? strip_count(sys.box.width, 2.0 * reach + settings_.alert, settings_.max_strips) : 0;
         const StripSchedule sched = strip_schedule(strips, std::span<const Pose>(predicted_),
                                                    std::span<const BodyMotion>(sys.motion), sys.box, pairs_, walls_);
         if (le) {

@@ -34,6 +34,7 @@ struct StepSettings {
     bool strips = true;                ///< sweep on the strips of strip_schedule.hpp where the cell is wide enough
                                        ///< (false: one sweep in contact order)
     int threads = 1;                   ///< OpenMP threads of the strip sweep (parallel_nlgs.hpp): any count, same bits
+    int max_strips = 64;               ///< at most this many strips (a multiple of 4 in 4..64; strip_count())
 
     /// Throws gouge::Error naming the first invalid setting.
     void validate() const {
@@ -46,6 +47,8 @@ struct StepSettings {
         require(nlgs.relaxation > 0.0 && nlgs.relaxation < 2.0, "step: the relaxation must lie in (0, 2)");
         require(nlgs.skip_open >= 0 && nlgs.skip_open <= 4096, "step: skip-open must lie in 0..4096");
         require(threads >= 1 && threads <= 256, "step: threads must lie in 1..256");
+        require(max_strips >= 4 && max_strips <= 64 && max_strips % 4 == 0,
+                "step: max-strips must be a multiple of 4 in 4..64");
     }
 };
 

@@ -48,13 +48,14 @@ struct StripSchedule {
 
 /// S for a cell of period `width` whose contacts reach at most `max_reach`
 /// (two bounding radii plus the alert distance): the largest multiple of 4,
-/// at most 64, whose strips are wider than the reach; 0 if not even 4 fit.
+/// at most `most` (itself rounded down to a multiple of 4, at most 64), whose
+/// strips are wider than the reach; 0 if not even 4 fit.
 /// A multiple of 4 gives each of two threads (or four, from 8 strips) equal
 /// shares of every phase.
-[[nodiscard]] inline int strip_count(double width, double max_reach) {
+[[nodiscard]] inline int strip_count(double width, double max_reach, int most = 64) {
     if (!(width > 0.0) || !(max_reach > 0.0)) return 0;
     const double fit = width / max_reach;
-    int s = 4 * static_cast<int>(std::min(fit, 64.0) / 4.0);
+    int s = 4 * static_cast<int>(std::min({fit, 64.0, static_cast<double>(most)}) / 4.0);
     while (s >= 4 && !(width / s > max_reach)) s -= 4;  // strictly wider than the reach
     return s >= 4 ? s : 0;
 }
