@@ -12,6 +12,9 @@ tolerance). Prints one CSV row per summary: q/p and nu with their standard
 errors, their distances in combined standard errors from both rows, and the
 solver's cost (iterations per step, contact updates per unit strain) and
 accuracy (mean natural-map error, largest overlap) beside the default's.
+The CSVs carry no seed: give those of the summaries' seed. Where a CSV has no
+smaller step than the default, the reference is the default row itself (a
+note on standard error says so).
 """
 import argparse
 import csv
@@ -57,6 +60,9 @@ def main():
         if not default:
             sys.exit(f"against_reference.py: error: {path}: no default row of {m} in {a.csv}")
         reference = min(mine, key=lambda r: float(r["step"]))
+        if reference is default[0]:
+            print(f"against_reference.py: note: {path}: no smaller step than the default: the reference is the default",
+                  file=sys.stderr)
         q, qs = j["q_over_p"]["mean"], j["q_over_p"]["sem"]
         nu, nus = j["solid_fraction"]["mean"], j["solid_fraction"]["sem"]
 

@@ -91,7 +91,8 @@ inline void declare_options(CLI::App& app, Options& o) {
            "at most this many strips of the NLGS sweep, a multiple of 4 (fewer strips, fewer boundaries; the "
            "trajectory depends on it, not on --threads)", 4, 64);
     number(app, "skip-open", c.skip_open,
-           "skip an open contact (R = 0) for 1, 2, 4, ... sweeps, at most this many (0: never; docs/performance.md)",
+           "skip an open contact (R = 0) for 1, 2, 4, ... intervals of 4 sweeps, at most about this many sweeps "
+           "(rounded up to a multiple of 4; 0: never; docs/method.md)",
            0, 4096);
     number(app, "wall-mass", c.wall_mass, "mass of the top wall, or of the Lees-Edwards cell's height (0: rho L d)", 0.0, 1e12);
     number(app, "seed", c.seed, "random seed", 0, 9.2e18);

@@ -14,12 +14,14 @@
 # -march, FMA contraction), of Eigen or of libm. Such a change must be made
 # on purpose: rerun this test, check the physics tests still pass, and record
 # the new value with the commit that changes it.
+# EXTRA: further options of both runs (a list), e.g. --skip-open;0 for the
+# trajectory without skipping open contacts, recorded before they were skipped.
 set(recorded_hash "${RECORDED}")
 set(threads_a 1)
 set(threads_b ${THREADS})
 foreach(run a b)
   file(REMOVE_RECURSE ${OUT}/${run})
-  execute_process(COMMAND ${EXE} --particles 80 --strain 0.04 --seed 3 --quiet --threads ${threads_${run}} --out ${OUT}/${run}
+  execute_process(COMMAND ${EXE} --particles 80 --strain 0.04 --seed 3 --quiet --threads ${threads_${run}} ${EXTRA} --out ${OUT}/${run}
                   RESULT_VARIABLE rc OUTPUT_QUIET)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "gouge-shear exited with ${rc}")

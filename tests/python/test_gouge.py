@@ -177,8 +177,13 @@ def test_block_average():
 def test_force_pdf_is_normalised_and_fitted():
     c = sheared(small_settings(particles=200, strain=0.05), mu_r=0.1)
     pdf = gouge.ForcePdf()
-    pdf.add_forces(list(c.normal_forces()))
-    assert len(pdf) == len(c.normal_forces())
+    count = 0
+    for _ in range(8):  # several snapshots, as the study's PDFs pool them: one leaves the tail's fit to chance
+        forces = list(c.normal_forces())
+        pdf.add_forces(forces)
+        count += len(forces)
+        c.step(10)
+    assert len(pdf) == count
     edges = np.linspace(0.0, 20.0, 401)
     density = pdf.density(list(edges))
     assert np.sum(density * np.diff(edges)) == pytest.approx(1.0, abs=1e-9)  # every f/<f> below 20

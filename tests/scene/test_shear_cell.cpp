@@ -88,6 +88,7 @@ SolverTally shear_steps(Cell& cell, int steps) {
         const auto rows = cell.stepper().pair_contacts().size() + cell.stepper().wall_contacts().size();
         REQUIRE(c.report.solve.updates + c.report.solve.skipped ==
                 rows * static_cast<std::size_t>(c.report.solve.iterations));
+        if (c.report.solve.converged) REQUIRE(c.report.solve.last_sweep_skipped == 0);  // it ended on a full sweep
     }
     return t;
 }
@@ -112,6 +113,7 @@ TEST_CASE("NNCG-accelerated NLGS: a sheared cell's steps in fewer sweeps, to the
     ShearCellSettings s;
     s.particles = 200;
     s.seed = 4;
+    s.skip_open = 0;  // the plain NLGS against NNCG (which never skips)
     ShearCell<Disk, RollingFriction> plain(s, RollingFriction(0.4, 0.1));
     plain.compact();
     plain.start_shear();
@@ -134,6 +136,7 @@ TEST_CASE("Relaxed NLGS: the compaction ignores it, and the shear's steps conver
     ShearCellSettings s;
     s.particles = 200;
     s.seed = 4;
+    s.skip_open = 0;  // relaxation alone
     ShearCell<Disk, RollingFriction> plain(s, RollingFriction(0.4, 0.1));
     s.relaxation = 0.7;  // the projection of omega > 1 is checked by the unit test of the relaxed update
     INFO("relaxation " << s.relaxation);

@@ -320,6 +320,7 @@ TEST_CASE("Strip NLGS: the blocks partition the contacts and 1 and 2 threads giv
         out.result = strips ? strip_nlgs(sched, threads, std::span<BodyMotion>(m), ns, p, w)
                             : nlgs(std::span<BodyMotion>(m), ns, p, w);
         REQUIRE(out.result.converged);
+        REQUIRE(out.result.last_sweep_skipped == 0);  // a solve ends on a sweep of every contact
         REQUIRE(out.result.updates + out.result.skipped ==
                 (p.size() + w.size()) * static_cast<std::size_t>(out.result.iterations));
         out.error = natural_map_error(std::span<const BodyMotion>(m), p, w);

@@ -22,10 +22,12 @@
 // keep ω = 1.
 //
 // Skipping open contacts (NlgsSettings::skip_open = S > 0; the idea is that
-// of LMGC90's NLGS, the schedule gouge's own): every skip_interval sweeps a
-// row list chooses its active rows again; a contact whose impulse is zero
-// after an interval of updates (open) sits out the next 1, 2, 4, … intervals,
-// at most S sweeps; a contact with a nonzero impulse is active. A sweep that
+// of LMGC90's NLGS, the schedule gouge's own): every skip_interval (4) sweeps,
+// and on the sweeps just before and after a full one, a row list chooses its
+// active rows again; at each such rebuild a contact whose impulse is zero
+// after its updates (open) starts to sit out the next 1, 2, 4, … rebuilds, at
+// most S / 4 rounded up (S = 64: 16 rebuilds, about 64 sweeps); a contact
+// with a nonzero impulse is active. A sweep that
 // meets the tolerance while some contact sat out is not the last: the next
 // sweep updates every contact and must meet the tolerance itself, so a solve
 // stops only on a sweep of every contact, and the stopping test means what it
@@ -57,6 +59,7 @@ struct NlgsResult {
     double maxm = 0.0;        ///< last maxm norm
     std::size_t updates = 0;  ///< local solves made (contacts × iterations, less the skipped)
     std::size_t skipped = 0;  ///< local solves not made: open contacts sitting out (NlgsSettings::skip_open)
+    std::size_t last_sweep_skipped = 0;  ///< of which in the last sweep (0 whenever converged)
 };
 
 namespace detail {
@@ -256,14 +259,12 @@ inline void rebuild_active(std::vector<ContactRow<D, P>>& rows, const Skipping& 
         ContactRow<D, P>& r = rows[k];
         bool open = true;
         for (double x : r.R) open = open && x == 0.0;
-        if (!open) {  // loaded (or closed during a full sweep): active
+        if (!open || skip.initial) {  // loaded (or closed during a full sweep), or a new solve: active
             r.skip_period = r.skip_left = 0;
         } else if (r.skip_left == 0) {  // open after an interval of updates: a run of twice the last
-            if (!skip.initial) {
-                r.skip_period = static_cast<std::uint16_t>(
-                    std::min<unsigned>(skip.longest, r.skip_period == 0 ? 1u : 2u * r.skip_period));
-                r.skip_left = r.skip_period;
-            }
+            r.skip_period = static_cast<std::uint16_t>(
+                std::min<unsigned>(skip.longest, r.skip_period == 0 ? 1u : 2u * r.skip_period));
+            r.skip_left = r.skip_period;
         } else {
             --r.skip_left;
         }
@@ -286,7 +287,7 @@ inline void sweep_rows(std::vector<RowOf<L>>& rows, std::span<BodyMotion> motion
     if constexpr (std::same_as<Y, NoSkipping>) {
         for (std::size_t k = 0; k < n; ++k) update_contact<L>(rows[forward ? k : n - 1 - k], motion, sums, relax);
     } else {
-        if (skip.rebuild || skip.active->size() > n) rebuild_active(rows, skip);
+        if (skip.rebuild) rebuild_active(rows, skip);
         const std::vector<std::uint32_t>& active = *skip.active;
         const std::size_t m = active.size();
         for (std::size_t q = 0; q < m; ++q) update_contact<L>(rows[active[forward ? q : m - 1 - q]], motion, sums, relax);
@@ -405,7 +406,9 @@ private:
 /// NLGS over all the given groups (ContactGroup, or ImageContacts of a
 /// Lees–Edwards cell) until converged or capped; with
 /// `s.conjugate_gradient`, each sweep is followed by the NNCG extrapolation
-/// (detail::ConjugateGradient).
+/// (detail::ConjugateGradient) and no contact is skipped (s.skip_open is
+/// ignored). A solve whose last allowed sweep met the tolerance with contacts
+/// sitting out reports converged = false: it did not end on a full sweep.
 template <class... G>
 NlgsResult nlgs(std::span<BodyMotion> motion, const NlgsSettings& s, G&... groups) {
     NlgsResult res;
@@ -425,7 +428,7 @@ NlgsResult nlgs(std::span<BodyMotion> motion, const NlgsSettings& s, G&... group
             detail::with_relaxation(s.relaxation, [&](const auto& relax) {
                 using detail::sweep;  // other group types bring theirs (found by argument-dependent lookup)
                 auto one = [&](auto& g, std::vector<std::uint32_t>& list) {
-                    if (s.skip_open == 0)
+                    if (s.skip_open == 0 || s.conjugate_gradient)  // NNCG extrapolates every row: no skipping
                         sweep(g, motion, forward, sums, relax, detail::NoSkipping{});
                     else
                         sweep(g, motion, forward, sums, relax, clock.policy(s.skip_open, list));
@@ -443,6 +446,7 @@ NlgsResult nlgs(std::span<BodyMotion> motion, const NlgsSettings& s, G&... group
         res.iterations = it + 1;
         res.updates += contacts - sums.skipped;
         res.skipped += sums.skipped;
+        res.last_sweep_skipped = sums.skipped;
         const bool met = detail::converged_norms(sums, res, s);
         if (clock.advance(met, sums.skipped)) {
             res.converged = true;

@@ -238,6 +238,7 @@ NlgsResult strip_nlgs_impl(const StripSchedule& sched, int threads, std::span<Bo
             mine.iterations = it + 1;
             mine.updates += contacts - total.skipped;
             mine.skipped += total.skipped;
+            mine.last_sweep_skipped = total.skipped;
             const bool met = detail::converged_norms(total, mine, s);
             if (clock.advance(met, total.skipped)) {
                 mine.converged = true;

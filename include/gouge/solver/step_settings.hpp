@@ -14,7 +14,8 @@ struct NlgsSettings {
     int max_iterations = 1000;    ///< iteration cap
     bool conjugate_gradient = false;  ///< NNCG acceleration of the sweeps (nlgs.hpp; serial, contact order)
     double relaxation = 1.0;  ///< ω ∈ (0, 2) of the relaxed local update Π_K(R_old + ω (R_GS − R_old)) (nlgs.hpp)
-    int skip_open = 0;  ///< 0: off; else the longest run of sweeps an open contact (R = 0) sits out (nlgs.hpp)
+    int skip_open = 0;  ///< 0: off; else about the longest run of sweeps an open contact (R = 0) sits out,
+                        ///< rounded up to a multiple of 4 (nlgs.hpp; ignored by NNCG)
 };
 
 /// β, the share of an overlap the gap term β g/h corrects in one step: the
