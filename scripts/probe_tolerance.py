@@ -19,9 +19,7 @@ solver setting (--relaxation: the over-relaxation ω of the probe's NLGS;
 With --state FILE the prepared state is kept in FILE and, when FILE exists,
 read from it instead of shearing again (it must come from the same MATERIAL,
 --particles and cell: the load refuses another cell), so that several
-settings are probed on one state. The preparation uses the cell's defaults
-(open contacts skipped since 6f1c985, so a state prepared now differs from
-one prepared before).
+settings are probed on one state. The preparation uses the cell's defaults.
 """
 import argparse
 import json

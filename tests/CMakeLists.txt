@@ -43,16 +43,16 @@ if(TARGET gouge-shear)
   # alike on every build (and with the recorded hash on the reference build)
   add_test(NAME determinism.state_hash_2_threads COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gouge-shear>
            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/determinism-2 -DREFERENCE_BUILD=${reference_build} -DTHREADS=2
-           -DRECORDED=c1744a0ea33cf180 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.cmake)
+           -DRECORDED=f8735fe71df828b0 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.cmake)
   set_tests_properties(determinism.state_hash_2_threads PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=passive")
   add_test(NAME determinism.state_hash COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gouge-shear>
            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/determinism -DREFERENCE_BUILD=${reference_build} -DTHREADS=1
-           -DRECORDED=c1744a0ea33cf180 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.cmake)
-  # the trajectory without skipping open contacts is the one recorded before they were skipped
-  add_test(NAME determinism.state_hash_no_skipping COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gouge-shear>
-           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/determinism-no-skipping -DREFERENCE_BUILD=${reference_build} -DTHREADS=2
-           "-DEXTRA=--skip-open;0" -DRECORDED=f8735fe71df828b0 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.cmake)
-  set_tests_properties(determinism.state_hash_no_skipping PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=passive")
+           -DRECORDED=f8735fe71df828b0 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.cmake)
+  # skipping open contacts (--skip-open): the same trajectory on 1 and 2 threads, recorded at 6f1c985
+  add_test(NAME determinism.state_hash_skip_open COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gouge-shear>
+           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/determinism-skip-open -DREFERENCE_BUILD=${reference_build} -DTHREADS=2
+           "-DEXTRA=--skip-open;64" -DRECORDED=c1744a0ea33cf180 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.cmake)
+  set_tests_properties(determinism.state_hash_skip_open PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=passive")
   add_test(NAME physics.bands COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/physics_bands.sh $<TARGET_FILE:gouge-shear>
            ${CMAKE_CURRENT_SOURCE_DIR}/data/physics_bands.json ${CMAKE_CURRENT_BINARY_DIR}/physics-bands)
   add_test(NAME cli.small_run_lees_edwards COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gouge-shear>

@@ -14,8 +14,8 @@
 # -march, FMA contraction), of Eigen or of libm. Such a change must be made
 # on purpose: rerun this test, check the physics tests still pass, and record
 # the new value with the commit that changes it.
-# EXTRA: further options of both runs (a list), e.g. --skip-open;0 for the
-# trajectory without skipping open contacts, recorded before they were skipped.
+# EXTRA: further options of both runs (a list), e.g. --skip-open;64 for the
+# trajectory with open contacts skipped.
 set(recorded_hash "${RECORDED}")
 set(threads_a 1)
 set(threads_b ${THREADS})

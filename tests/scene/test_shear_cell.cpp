@@ -168,8 +168,7 @@ TEST_CASE("Skipping open contacts: fewer local solves, to the same accuracy, on 
     ShearCellSettings s;
     s.particles = 300;  // wide enough for the strips of the NLGS (4 or more)
     s.seed = 4;
-    CHECK(s.skip_open == 64);  // the default
-    s.skip_open = 0;
+    s.skip_open = 0;  // the default, said here: the comparison needs it
     ShearCell<Disk, RollingFriction> plain(s, RollingFriction(0.4, 0.1));
     plain.compact();
     plain.start_shear();

@@ -61,8 +61,8 @@ struct ShearCellSettings {
     int max_iterations = 2000;       ///< NLGS iteration cap
     bool conjugate_gradient = false;  ///< NNCG-accelerated NLGS (solver/nlgs.hpp; serial, contact order)
     double relaxation = NlgsSettings{}.relaxation;  ///< ω of the shear's relaxed NLGS updates (solver/nlgs.hpp; the compaction: 1)
-    int skip_open = 64;  ///< longest run of sweeps an open contact sits out in the shear (0: off; the compaction: 0;
-                         ///< chosen in docs/performance.md, "Skipping open contacts")
+    int skip_open = 0;  ///< about the longest run of sweeps an open contact sits out in the shear (0: off, the
+                        ///< default, docs/performance.md, "Skipping open contacts"; the compaction: 0)
     double wall_mass = 0.0;          ///< top wall mass (or the Lees–Edwards height's); 0: ρ L d (one layer of grains)
     double loose_fraction = 0.5;     ///< solid fraction of the random placement
     int compaction_max_steps = 20000;  ///< cap on compaction steps
