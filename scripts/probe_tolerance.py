@@ -4,7 +4,7 @@
 Usage: PYTHONPATH=build-release/python scripts/probe_tolerance.py MATERIAL
            [--particles 1000] [--strain 0.75] [--steps 50] [--tol 2e-5] [--cap 4000]
            [--strain-per-step 2e-4] [--prepare-tol 1.666e-4] [--prepare-cap 2000] [--walls]
-           [--relaxation 1.0] [--skip-open 64] [--threads 1] [--max-strips 64] [--state FILE]
+           [--relaxation 1.0] [--skip-open 0] [--threads 1] [--max-strips 64] [--state FILE]
 
 A Lees-Edwards cell (the wall cell with --walls) of MATERIAL (disk0, disk01,
 octagon, square) is sheared to --strain at the default tolerance, saved, and
