@@ -8,7 +8,8 @@ disk01: mu_r = 0.1, octagon, square) is looked up in the convergence CSVs of
 scripts/convergence.py, and the run is set beside two of its rows: the
 default settings (strain per step 2e-4, theta 0.5, beta 0.05, tolerance
 1.666e-4) and the reference (the smallest step, the same theta, beta and
-tolerance). Prints one CSV row per summary: q/p and nu with their standard
+tolerance). Prints one CSV row per summary: the bulk q/p and nu (those of the
+grid's rows; in a Lees-Edwards cell, the whole cell's) with their standard
 errors, their distances in combined standard errors from both rows, and the
 solver's cost (iterations per step, contact updates per unit strain) and
 accuracy (mean natural-map error, largest overlap) beside the default's.
@@ -63,8 +64,9 @@ def main():
         if reference is default[0]:
             print(f"against_reference.py: note: {path}: no smaller step than the default: the reference is the default",
                   file=sys.stderr)
-        q, qs = j["q_over_p"]["mean"], j["q_over_p"]["sem"]
-        nu, nus = j["solid_fraction"]["mean"], j["solid_fraction"]["sem"]
+        b = j["bulk"]  # the grid's measures (scripts/convergence.py reads the same; the whole cell in Lees-Edwards)
+        q, qs = b["q_over_p"]["mean"], b["q_over_p"]["sem"]
+        nu, nus = b["solid_fraction"]["mean"], b["solid_fraction"]["sem"]
 
         def se(x, s, r, key):
             return (x - float(r[key])) / math.hypot(s, float(r[key + "_sem"]))

@@ -237,6 +237,13 @@ TEST_CASE("Strip NLGS: the blocks partition the contacts and 1 and 2 threads giv
             }
         }
     }
+    // the bits of a solve: velocities and every impulse
+    auto bits = [](const auto& m, const auto& p, const auto& w) {
+        std::uint64_t h = fnv1a(m.data(), m.size() * sizeof(BodyMotion), fnv1a_basis);
+        for (const auto& row : p.rows) h = fnv1a(row.R.data(), sizeof row.R, h);
+        for (const auto& row : w.rows) h = fnv1a(row.R.data(), sizeof row.R, h);
+        return h;
+    };
     // one solve from the same state on 1, 2 and 3 threads: the same impulses and velocities, bit for bit
     auto solve = [&](int threads) {
         auto p = pairs;
@@ -245,10 +252,7 @@ TEST_CASE("Strip NLGS: the blocks partition the contacts and 1 and 2 threads giv
         NlgsSettings ns;
         ns.max_iterations = 50;
         const NlgsResult r = strip_nlgs(sched, threads, std::span<BodyMotion>(m), ns, p, w);
-        std::uint64_t h = fnv1a(m.data(), m.size() * sizeof(BodyMotion), fnv1a_basis);
-        for (const auto& row : p.rows) h = fnv1a(row.R.data(), sizeof row.R, h);
-        for (const auto& row : w.rows) h = fnv1a(row.R.data(), sizeof row.R, h);
-        return std::make_pair(r.iterations, h);
+        return std::make_pair(r.iterations, bits(m, p, w));
     };
     CHECK(solve(1) == solve(2));
     CHECK(solve(1) == solve(3));
@@ -324,8 +328,7 @@ TEST_CASE("Strip NLGS: the blocks partition the contacts and 1 and 2 threads giv
         REQUIRE(out.result.updates + out.result.skipped ==
                 (p.size() + w.size()) * static_cast<std::size_t>(out.result.iterations));
         out.error = natural_map_error(std::span<const BodyMotion>(m), p, w);
-        out.hash = fnv1a(m.data(), m.size() * sizeof(BodyMotion), fnv1a_basis);
-        for (const auto& row : p.rows) out.hash = fnv1a(row.R.data(), sizeof row.R, out.hash);
+        out.hash = bits(m, p, w);
         return out;
     };
     for (const bool strips : {false, true}) {

@@ -26,8 +26,8 @@ namespace gouge {
 template <int D, class P>
 struct ContactRow {
     std::uint32_t i = 0, j = 0;   ///< bodies
-    std::uint16_t skip_left = 0;    ///< sweeps this open contact sits out (NlgsSettings::skip_open)
-    std::uint16_t skip_period = 0;  ///< the length of its last such run, doubled at each open update
+    std::uint16_t skip_left = 0;    ///< rebuilds of the active rows this open contact still sits out (nlgs.hpp)
+    std::uint16_t skip_period = 0;  ///< the length of its last such run, doubled while it stays open
     double nx = 0.0, ny = 1.0;    ///< normal (tangent t = (−n_y, n_x))
     double cross_n_i = 0.0, cross_t_i = 0.0;  ///< r_i × n, r_i × t
     double cross_n_j = 0.0, cross_t_j = 0.0;  ///< r_j × n, r_j × t

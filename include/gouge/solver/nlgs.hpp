@@ -419,28 +419,28 @@ NlgsResult nlgs(std::span<BodyMotion> motion, const NlgsSettings& s, G&... group
     }
     std::optional<detail::ConjugateGradient<G...>> cg;
     if (s.conjugate_gradient) cg.emplace(groups...);
+    NlgsSettings sweeping = s;
+    if (s.conjugate_gradient) sweeping.skip_open = 0;  // NNCG extrapolates every row: no skipping
     detail::SkipClock clock;
     std::array<std::vector<std::uint32_t>, sizeof...(G)> active;  // each group's active rows under skipping
     for (int it = 0; it < s.max_iterations; ++it) {
         detail::NormSums sums;
         const bool forward = (it % 2) == 0;
         auto sweep_all = [&]<std::size_t... I>(std::index_sequence<I...>) {
-            detail::with_relaxation(s.relaxation, [&](const auto& relax) {
-                using detail::sweep;  // other group types bring theirs (found by argument-dependent lookup)
-                auto one = [&](auto& g, std::vector<std::uint32_t>& list) {
-                    if (s.skip_open == 0 || s.conjugate_gradient)  // NNCG extrapolates every row: no skipping
-                        sweep(g, motion, forward, sums, relax, detail::NoSkipping{});
-                    else
-                        sweep(g, motion, forward, sums, relax, clock.policy(s.skip_open, list));
-                };
-                if (forward) {
-                    (one(groups, active[I]), ...);
-                } else {  // a true backward sweep: the groups in reverse order too
-                    constexpr std::size_t n = sizeof...(G);
-                    auto tied = std::forward_as_tuple(groups...);
-                    ((one(std::get<n - 1 - I>(tied), active[n - 1 - I])), ...);
-                }
-            });
+            auto one = [&](auto& g, std::vector<std::uint32_t>& list) {
+                detail::with_policies(sweeping, [&] { return clock.policy(s.skip_open, list); },
+                                      [&](const auto& relax, const auto& skip) {
+                                          using detail::sweep;  // other group types bring theirs (ADL)
+                                          sweep(g, motion, forward, sums, relax, skip);
+                                      });
+            };
+            if (forward) {
+                (one(groups, active[I]), ...);
+            } else {  // a true backward sweep: the groups in reverse order too
+                constexpr std::size_t n = sizeof...(G);
+                auto tied = std::forward_as_tuple(groups...);
+                ((one(std::get<n - 1 - I>(tied), active[n - 1 - I])), ...);
+            }
         };
         sweep_all(std::index_sequence_for<G...>{});
         res.iterations = it + 1;
