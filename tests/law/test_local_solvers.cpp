@@ -188,6 +188,42 @@ TEST_CASE("Rolling friction local solve is exact and equals the brute-force enum
     check_law<RollingFriction>(5000, 12);
 }
 
+TEST_CASE("case_admissible is case_violation <= tolerance without the divisions", "[law]") {
+    // every closed case's own solution (admissible or not), and points moved
+    // across each bound by a few tolerances: the two tests must agree on all
+    std::mt19937_64 rng(31);
+    int agree_true = 0, agree_false = 0;
+    auto both = [&](const LocalProblem<3>& p, const LocalVector<3>& R, const LocalCase& c) {
+        const auto U = local_velocity(p, R);
+        const bool by_violation = case_violation(p, R, U, c, LocalScales<3>(p)) <= local_case_tolerance;
+        REQUIRE(case_admissible(p, R, U, c) == by_violation);
+        (by_violation ? agree_true : agree_false)++;
+    };
+    for (int k = 0; k < 4000; ++k) {
+        const auto p = random_problem<3>(rng, k % 2 == 0);
+        for (std::size_t ci = 1; ci < RollingFriction::cases.size(); ++ci) {
+            const LocalCase c = RollingFriction::cases[ci];
+            LocalVector<3> R;
+            if (!RollingFriction::solve_case(p, c.tangential, c.rolling, R)) continue;
+            both(p, R, c);
+            // across the bounds: r_t, m to ±bound·(1 ± a few tolerances), r_n to ∓ a few tolerances
+            for (double f : {-3.0, 3.0}) {
+                auto Q = R;
+                Q[1] = std::copysign(p.mu * std::abs(R[0]) * (1.0 + f * local_case_tolerance), R[1]);
+                both(p, Q, c);
+                Q = R;
+                Q[2] = std::copysign(p.roll_limit * std::abs(R[0]) * (1.0 + f * local_case_tolerance), R[2]);
+                both(p, Q, c);
+                Q = R;
+                Q[0] = f * local_case_tolerance * std::abs(p.b[0]) / p.W[0];
+                both(p, Q, c);
+            }
+        }
+    }
+    CHECK(agree_true > 1000);
+    CHECK(agree_false > 1000);
+}
+
 TEST_CASE("Coulomb local solve: closed forms of simple cases", "[law]") {
     LocalProblem<2> p;
     p.W = {2.0, 0.0, 0.0, 4.0};

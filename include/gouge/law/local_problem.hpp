@@ -103,6 +103,36 @@ template <int D>
     return v;
 }
 
+/// Whether R, U satisfy the closed case `c`: case_violation(p, R, U, c,
+/// LocalScales(p)) ≤ local_case_tolerance with both sides multiplied by the
+/// (positive) scales, so that the test makes no division (a solve's hot path
+/// has four fewer). With V the velocity scale and r_i = max(V / W_nn, |r_n|),
+///   Σ e_impulse / r_i + Σ e_velocity / V ≤ tol
+///   ⇔ V W_nn Σ e_impulse + (r_i W_nn) Σ e_velocity ≤ tol (r_i W_nn) V.
+/// Needs W_nn > 0 (else the test of case_violation itself is made).
+template <int D>
+[[nodiscard]] inline bool case_admissible(const LocalProblem<D>& p, const std::type_identity_t<LocalVector<D>>& R,
+                                          const std::type_identity_t<LocalVector<D>>& U, const LocalCase& c) {
+    const double wnn = p.W[0];
+    if (c.open || !(wnn > 0.0)) return case_violation(p, R, U, c, LocalScales<D>(p)) <= local_case_tolerance;
+    auto excess = [](double x) { return x > 0.0 ? x : 0.0; };
+    double v = 0.0;
+    for (double x : p.b) v = std::max(v, std::abs(x));
+    const double velocity = v > 0.0 ? v : 1.0;
+    const double ri_wnn = std::max(velocity, std::abs(R[0]) * wnn);
+    double e_impulse = excess(-R[0]), e_velocity = 0.0;
+    auto check = [&](Mode m, double r, double u, double bound) {
+        switch (m) {
+            case Mode::stick: e_impulse += excess(std::abs(r) - bound); break;
+            case Mode::positive: e_velocity += excess(-u); break;
+            case Mode::negative: e_velocity += excess(u); break;
+        }
+    };
+    check(c.tangential, R[1], U[1], p.mu * R[0]);
+    if constexpr (D == 3) check(c.rolling, R[2], U[2], p.roll_limit * R[0]);
+    return velocity * wnn * e_impulse + ri_wnn * e_velocity <= local_case_tolerance * ri_wnn * velocity;
+}
+
 namespace detail {
 
 /// Solves the k×k system A z = y (k ≤ 3) by Gaussian elimination with partial

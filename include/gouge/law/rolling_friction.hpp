@@ -8,7 +8,8 @@
 // then (tangential, rotational) = (stick, lock), (stick, roll±), (slide±, lock),
 // (slide±, roll±); the first admissible wins (see solve_by_fixed_cases),
 // except that when (stick, lock) exceeds a bound the case that bound names is
-// tried first (see solve): where several cases are admissible, that one wins.
+// tried first, and when that fails the case its own solution names (see
+// solve): where several cases are admissible, the guessed one wins.
 #include <cmath>
 
 #include "gouge/core/error.hpp"
@@ -74,7 +75,9 @@ struct RollingFriction {
     /// Exact solution of the 3×3 local problem. The two commonest cases, open
     /// and (stick, lock), have closed forms (the latter by the adjugate of W);
     /// when (stick, lock) exceeds a bound, the case that bound names is tried
-    /// next; the others go through solve_by_fixed_cases.
+    /// next, then the case named by that one's solution
+    /// (solve_after_failed_guess); the others go through solve_by_fixed_cases.
+    /// No division but det W's and the guessed case's own (case_admissible).
     [[nodiscard, gnu::always_inline]] static LocalVector<3> solve(const LocalProblem<3>& p) {
         if (p.b[0] >= 0.0) {  // open: the common case of a separating contact, no solve
             return {0.0, 0.0, 0.0};
@@ -85,14 +88,17 @@ struct RollingFriction {
         const double A = d * f - e * e, B = c * e - b * f, C = b * e - c * d;
         const double D = a * f - c * c, E = b * c - a * e, F = a * d - b * b;
         const double det = a * A + b * B + c * C;
-        if (det > 0.0) {
+        if (det > 0.0 && a > 0.0) {
             const double bn = p.b[0], bt = p.b[1], bw = p.b[2];
-            const double rn = -(A * bn + B * bt + C * bw) / det;
-            const double rt = -(B * bn + D * bt + E * bw) / det;
-            const double m = -(C * bn + E * bt + F * bw) / det;
-            const double eps = local_case_tolerance * std::max(-bn / a, rn);
-            const bool slides = std::abs(rt) > p.mu * rn + eps, rolls = std::abs(m) > p.roll_limit * rn + eps;
-            if (rn >= -eps && !slides && !rolls) return {rn, rt, m};
+            const double minus_inv_det = -1.0 / det;  // one division, not three
+            const double rn = (A * bn + B * bt + C * bw) * minus_inv_det;
+            const double rt = (B * bn + D * bt + E * bw) * minus_inv_det;
+            const double m = (C * bn + E * bt + F * bw) * minus_inv_det;
+            // the bounds to eps = tol · max(−b_n / a, r_n), multiplied by a > 0: no division
+            const double a_eps = local_case_tolerance * std::max(-bn, a * rn);
+            const bool slides = a * (std::abs(rt) - p.mu * rn) > a_eps;
+            const bool rolls = a * (std::abs(m) - p.roll_limit * rn) > a_eps;
+            if (a * rn >= -a_eps && !slides && !rolls) return {rn, rt, m};
             // The bound that (stick, lock) exceeds names the likely case: the
             // exceeded impulse saturates with its own sign (r_t > μ r_n: u_t < 0,
             // Mode::negative). A guess that is admissible is a solution; the
@@ -101,19 +107,63 @@ struct RollingFriction {
                 const Mode t = !slides ? Mode::stick : rt > 0.0 ? Mode::negative : Mode::positive;
                 const Mode r = !rolls ? Mode::stick : m > 0.0 ? Mode::negative : Mode::positive;
                 LocalVector<3> R;
-                if (try_case(p, t, r, R)) return R;
+                if (solve_case(p, t, r, R)) {
+                    const LocalVector<3> U = local_velocity(p, R);
+                    if (case_admissible(p, R, U, LocalCase{false, t, r})) return R;
+                    return solve_after_failed_guess(p, t, r, R, U);
+                }
             }
         }
+        return solve_by_enumeration(p);
+    }
+
+    /// The rare rest of solve() (about one closed contact in twenty in a sheared
+    /// packing), kept out of line so that the sweep's inlined solve stays small:
+    /// a failed guess (t, r) with solution R, U names the next one the same way
+    /// (one step of an active-set walk: a sticking unknown past its bound
+    /// saturates with its sign, a saturated one whose velocity has the wrong
+    /// sign sticks); then the enumeration.
+    [[gnu::noinline]] static LocalVector<3> solve_after_failed_guess(const LocalProblem<3>& p, Mode t, Mode r,
+                                                                    LocalVector<3> R, const LocalVector<3>& U) {
+        const Mode t2 = next_mode(t, R[1], U[1], p.mu * R[0]);
+        const Mode r2 = next_mode(r, R[2], U[2], p.roll_limit * R[0]);
+        if ((t2 != t || r2 != r) && R[0] > 0.0 && try_case(p, t2, r2, R)) return R;
+        return solve_by_enumeration(p);
+    }
+
+    /// The closed cases in their order of trial, the first admissible wins (solve_by_fixed_cases).
+    [[gnu::noinline]] static LocalVector<3> solve_by_enumeration(const LocalProblem<3>& p) {
         return solve_by_fixed_cases<3, cases[1], cases[2], cases[3], cases[4], cases[5], cases[6], cases[7], cases[8],
                                     cases[9]>(p);
     }
 
+    /// The mode of one unknown in the case that follows a failed case with mode
+    /// `m`: stick past the bound → saturated with the impulse's sign; saturated
+    /// with a velocity of the wrong sign → stick; else unchanged.
+    [[nodiscard]] static Mode next_mode(Mode m, double r, double u, double bound) {
+        switch (m) {
+            case Mode::stick: return std::abs(r) <= bound ? Mode::stick : r > 0.0 ? Mode::negative : Mode::positive;
+            case Mode::positive: return u < 0.0 ? Mode::stick : Mode::positive;
+            case Mode::negative: return u > 0.0 ? Mode::stick : Mode::negative;
+        }
+        return m;
+    }
+
+    /// Solves the linear system of the closed case (t, r) into R; false when it is singular.
+    [[nodiscard]] static bool solve_case(const LocalProblem<3>& p, Mode t, Mode r, LocalVector<3>& R) {
+        return dispatch_case(t, r, [&]<LocalCase C>() { return solve_fixed_case<3, C>(p, R); });
+    }
+
     /// Solves the closed case (t, r) into R; true when it is admissible.
     [[nodiscard]] static bool try_case(const LocalProblem<3>& p, Mode t, Mode r, LocalVector<3>& R) {
-        auto attempt = [&]<LocalCase C>() {
-            return solve_fixed_case<3, C>(p, R) &&
-                   case_violation(p, R, local_velocity(p, R), C, LocalScales<3>(p)) <= local_case_tolerance;
-        };
+        return dispatch_case(t, r, [&]<LocalCase C>() {
+            return solve_fixed_case<3, C>(p, R) && case_admissible(p, R, local_velocity(p, R), C);
+        });
+    }
+
+    /// f.template operator()<LocalCase{false, t, r}>(): the closed case (t, r) known at compile time.
+    template <class F>
+    [[nodiscard]] static bool dispatch_case(Mode t, Mode r, F&& attempt) {
         auto with_rolling = [&]<Mode T>() {
             switch (r) {
                 case Mode::stick: return attempt.template operator()<LocalCase{false, T, Mode::stick}>();
