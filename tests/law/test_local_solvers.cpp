@@ -190,38 +190,52 @@ TEST_CASE("Rolling friction local solve is exact and equals the brute-force enum
 
 TEST_CASE("case_admissible is case_violation <= tolerance without the divisions", "[law]") {
     // every closed case's own solution (admissible or not), and points moved
-    // across each bound by a few tolerances: the two tests must agree on all
+    // across each bound, in R and in U, to a few tolerances of its scale: the
+    // two tests must agree on all, also on those near the threshold
     std::mt19937_64 rng(31);
-    int agree_true = 0, agree_false = 0;
-    auto both = [&](const LocalProblem<3>& p, const LocalVector<3>& R, const LocalCase& c) {
-        const auto U = local_velocity(p, R);
-        const bool by_violation = case_violation(p, R, U, c, LocalScales<3>(p)) <= local_case_tolerance;
+    int agree_true = 0, agree_false = 0, near_threshold = 0;
+    auto both = [&](const LocalProblem<3>& p, const LocalVector<3>& R, const LocalVector<3>& U, const LocalCase& c) {
+        const double v = case_violation(p, R, U, c, LocalScales<3>(p));
+        const bool by_violation = v <= local_case_tolerance;
+        INFO("case_violation / tolerance = " << v / local_case_tolerance << ", R = (" << R[0] << ", " << R[1] << ", "
+             << R[2] << "), U = (" << U[0] << ", " << U[1] << ", " << U[2] << ")");
         REQUIRE(case_admissible(p, R, U, c) == by_violation);
         (by_violation ? agree_true : agree_false)++;
+        near_threshold += v >= 0.3 * local_case_tolerance && v <= 3.0 * local_case_tolerance;
     };
     for (int k = 0; k < 4000; ++k) {
         const auto p = random_problem<3>(rng, k % 2 == 0);
+        const LocalScales<3> s(p);
         for (std::size_t ci = 1; ci < RollingFriction::cases.size(); ++ci) {
             const LocalCase c = RollingFriction::cases[ci];
             LocalVector<3> R;
             if (!RollingFriction::solve_case(p, c.tangential, c.rolling, R)) continue;
-            both(p, R, c);
-            // across the bounds: r_t, m to ±bound·(1 ± a few tolerances), r_n to ∓ a few tolerances
-            for (double f : {-3.0, 3.0}) {
+            const LocalVector<3> U = local_velocity(p, R);
+            both(p, R, U, c);
+            for (double f : {0.3, 1.7}) {  // not summing to 1 when two terms are moved: no tie for rounding to break
+                // impulses past their bounds (stick modes): r_t, m at ±bound + f tolerances of r_i
+                const double ri = std::max(s.impulse, std::abs(R[0]));
                 auto Q = R;
-                Q[1] = std::copysign(p.mu * std::abs(R[0]) * (1.0 + f * local_case_tolerance), R[1]);
-                both(p, Q, c);
+                Q[1] = std::copysign(p.mu * R[0] + f * local_case_tolerance * ri, R[1]);
+                both(p, Q, U, c);
                 Q = R;
-                Q[2] = std::copysign(p.roll_limit * std::abs(R[0]) * (1.0 + f * local_case_tolerance), R[2]);
-                both(p, Q, c);
-                Q = R;
-                Q[0] = f * local_case_tolerance * std::abs(p.b[0]) / p.W[0];
-                both(p, Q, c);
+                Q[2] = std::copysign(p.roll_limit * R[0] + f * local_case_tolerance * ri, R[2]);
+                both(p, Q, U, c);
+                Q = R;  // r_n below zero by f tolerances of r_i
+                Q[0] = -f * local_case_tolerance * ri;
+                Q[1] = Q[2] = 0.0;
+                both(p, Q, U, c);
+                // velocities of the wrong sign (sliding and rolling modes) by f tolerances of V
+                auto W = U;
+                W[1] = (c.tangential == Mode::positive ? -1.0 : 1.0) * f * local_case_tolerance * s.velocity;
+                W[2] = (c.rolling == Mode::positive ? -1.0 : 1.0) * f * local_case_tolerance * s.velocity;
+                both(p, R, W, c);
             }
         }
     }
     CHECK(agree_true > 1000);
     CHECK(agree_false > 1000);
+    CHECK(near_threshold > 1000);  // the threshold itself is exercised, not only points far from it
 }
 
 TEST_CASE("Coulomb local solve: closed forms of simple cases", "[law]") {
