@@ -4,7 +4,7 @@
 Usage: PYTHONPATH=build-release/python scripts/probe_tolerance.py MATERIAL
            [--particles 1000] [--strain 0.75] [--steps 50] [--tol 2e-5] [--cap 4000]
            [--strain-per-step 2e-4] [--prepare-tol 1.666e-4] [--prepare-cap 2000] [--walls]
-           [--relaxation 1.0] [--skip-open 0] [--threads 1] [--max-strips 64] [--state FILE]
+           [--relaxation 1.0] [--skip-open 0] [--check-every 1] [--threads 1] [--max-strips 64] [--state FILE]
 
 A Lees-Edwards cell (the wall cell with --walls) of MATERIAL (disk0, disk01,
 octagon, square) is sheared to --strain at the default tolerance, saved, and
@@ -54,12 +54,16 @@ def main():
     ap.add_argument("--max-strips", type=int, default=64, help="at most this many strips (a multiple of 4 in 4..64)")
     ap.add_argument("--skip-open", type=int, default=gouge.ShearCellSettings().skip_open,
                     help="longest run of sweeps an open contact sits out in the probe (0: off; default: the cell's)")
+    ap.add_argument("--check-every", type=int, default=1,
+                    help="the probe's NLGS tests its tolerance every this many sweeps (1..64)")
     ap.add_argument("--state", help="keep the prepared state in this file; read it if it exists")
     a = ap.parse_args()
     if not 0.0 < a.relaxation < 2.0:
         sys.exit("probe_tolerance.py: error: --relaxation must lie in (0, 2)")
     if a.threads < 1 or not (4 <= a.max_strips <= 64 and a.max_strips % 4 == 0):
         sys.exit("probe_tolerance.py: error: --threads must be >= 1 and --max-strips a multiple of 4 in 4..64")
+    if not 1 <= a.check_every <= 64:
+        sys.exit("probe_tolerance.py: error: --check-every must lie in 1..64")
     if not 0 <= a.skip_open <= 4096:
         sys.exit("probe_tolerance.py: error: --skip-open must lie in 0..4096")
     if min(a.steps, a.cap, a.prepare_cap) < 1 or a.particles < 2:
@@ -79,9 +83,10 @@ def main():
         s.relaxation = relaxation
         if skip_open is not None:
             s.skip_open = skip_open
-        if not prepare:  # the probe's own threads and strips; the preparation keeps the defaults
+        if not prepare:  # the probe's own threads, strips and test interval; the preparation keeps the defaults
             s.threads = a.threads
             s.max_strips = a.max_strips
+            s.check_every = a.check_every
         s.compaction_tolerance = 1.666e-4  # the same packing whatever --tol
         c = gouge.ShearCell(s, shape=shape, sides=sides, mu_r=mu_r)
         if prepare:
@@ -110,7 +115,7 @@ def main():
     print(json.dumps({
         "material": a.material, "cell": "walls" if a.walls else "lees-edwards", "particles": a.particles,
         "strain": a.strain, "strain_per_step": a.strain_per_step, "prepare_tol": a.prepare_tol, "prepare_cap": a.prepare_cap, "tol": a.tol,
-        "cap": a.cap, "relaxation": a.relaxation, "skip_open": a.skip_open, "threads": a.threads, "max_strips": a.max_strips, "steps": a.steps, "converged_fraction": sum(bool(r["converged"]) for r in reports) / a.steps,
+        "cap": a.cap, "relaxation": a.relaxation, "skip_open": a.skip_open, "check_every": a.check_every, "threads": a.threads, "max_strips": a.max_strips, "steps": a.steps, "converged_fraction": sum(bool(r["converged"]) for r in reports) / a.steps,
         "mean_iterations": sum(its) / a.steps, "median_iterations": sorted(its)[len(its) // 2],
         "max_iterations": max(its), "mean_updates": sum(r["updates_per_step"] for r in reports) / a.steps, "capped_steps": sum(i >= a.cap for i in its),
         "mean_natural_map_error": sum(r["natural_map_error"] for r in reports) / a.steps,

@@ -94,6 +94,10 @@ inline void declare_options(CLI::App& app, Options& o) {
            "skip an open contact (R = 0) for 1, 2, 4, ... intervals of 4 sweeps, at most about this many sweeps "
            "(rounded up to a multiple of 4; 0: never; docs/method.md)",
            0, 4096);
+    number(app, "check-every", c.check_every,
+           "test the NLGS tolerance every this many sweeps (the norms are summed on those only; "
+           "docs/performance.md, \"Testing convergence every k sweeps\")",
+           1, 64);
     number(app, "wall-mass", c.wall_mass, "mass of the top wall, or of the Lees-Edwards cell's height (0: rho L d)", 0.0, 1e12);
     number(app, "seed", c.seed, "random seed", 0, 9.2e18);
     number(app, "threads", o.threads, "OpenMP threads of the NLGS strip sweep (any count gives the same trajectory)", 1, 64);

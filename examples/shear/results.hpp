@@ -198,6 +198,7 @@ nlohmann::json summary_json(RunRecord& r, const Cell& cell) {
     j["conjugate_gradient"] = s.conjugate_gradient;
     j["relaxation"] = s.relaxation;
     j["skip_open"] = s.skip_open;
+    j["check_every"] = s.check_every;
     j["max_strips"] = s.max_strips;
     j["wall_mass"] = cell.wall_mass();
     j["seed"] = s.seed;

@@ -63,7 +63,7 @@ inline constexpr std::uint32_t checkpoint_version = 3;  // 3: eight stage times
 /// be given the same (not --threads: any count gives the same trajectory).
 inline nlohmann::json trajectory_settings(const Options& o) {
     const auto& c = o.cell;
-    return {{"particles", c.particles}, {"dmin", c.d_min}, {"dmax", c.d_max}, {"width", c.width},
+    nlohmann::json j = {{"particles", c.particles}, {"dmin", c.d_min}, {"dmax", c.d_max}, {"width", c.width},
             {"pressure", c.pressure}, {"inertial-number", c.inertial_number}, {"strain", c.strain},
             {"strain-per-step", c.strain_per_step}, {"dt", c.dt}, {"theta", c.theta},
             {"overlap-correction", c.overlap_correction}, {"alert", c.alert}, {"tol", c.tolerance},
@@ -71,6 +71,9 @@ inline nlohmann::json trajectory_settings(const Options& o) {
             {"mu-r", o.mu_r}, {"shape", o.shape}, {"sides", o.sides}, {"vtk-every", o.vtk_every},
             {"bulk-margin", o.bulk_margin}, {"cell", o.cell_kind},
             {"profile-classes", o.profile_classes}, {"version", gouge::version_string}};
+    // added later: named only where it differs from the behaviour before it, so that older checkpoints resume
+    if (c.check_every != 1) j["check-every"] = c.check_every;
+    return j;
 }
 
 }  // namespace gouge_shear

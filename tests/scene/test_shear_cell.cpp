@@ -204,4 +204,10 @@ TEST_CASE("Shear cell settings: invalid values are refused with a sentence", "[s
     s = ShearCellSettings{};
     s.particles = 1;
     CHECK_THROWS_AS(s.validate(), Error);
+    s = ShearCellSettings{};
+    s.check_every = 0;
+    CHECK_THROWS_WITH(s.validate(), Catch::Contains("check-every"));
+    StepSettings st;
+    st.nlgs.check_every = 65;
+    CHECK_THROWS_WITH(st.validate(), Catch::Contains("check-every"));
 }

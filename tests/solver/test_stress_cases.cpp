@@ -296,6 +296,35 @@ TEST_CASE("Strip NLGS: the blocks partition the contacts and 1 and 2 threads giv
     const int on_strips = iterations_to_tolerance(true), in_order = iterations_to_tolerance(false);
     INFO("iterations from one state: strips " << on_strips << ", contact order " << in_order);
     CHECK(on_strips < 1.5 * in_order);
+    // testing convergence every 4th sweep (NlgsSettings::check_every), from the same state: the sweeps are
+    // those of the every-sweep test (the norms feed nothing back), so the bits are those of as many sweeps
+    // made without a stop; the stop falls on a 4th sweep, not before the every-sweep test's; any thread count
+    for (const bool strips : {false, true}) {
+        auto solve_from_state = [&](int check_every, int threads, double tolerance, int cap) {
+            auto p = pairs;
+            auto w = walls;
+            auto m = sys.motion;
+            NlgsSettings ns;
+            ns.max_iterations = cap;
+            ns.tolerance = tolerance;
+            ns.check_every = check_every;
+            const NlgsResult r = strips ? strip_nlgs(sched, threads, std::span<BodyMotion>(m), ns, p, w)
+                                        : nlgs(std::span<BodyMotion>(m), ns, p, w);
+            return std::pair{r, bits(m, p, w)};
+        };
+        const double tol = NlgsSettings{}.tolerance;
+        const auto every = solve_from_state(1, 1, tol, 5000);
+        const auto fourth = solve_from_state(4, 1, tol, 5000);
+        INFO((strips ? "strips" : "contact order") << ": every sweep tested " << every.first.iterations
+             << " sweeps, every 4th " << fourth.first.iterations);
+        REQUIRE(every.first.converged);
+        REQUIRE(fourth.first.converged);
+        CHECK(fourth.first.iterations % 4 == 0);
+        CHECK(fourth.first.iterations >= every.first.iterations);
+        CHECK(fourth.first.quad < tol);
+        CHECK(solve_from_state(1, 1, 1e-300, fourth.first.iterations).second == fourth.second);
+        if (strips) CHECK(solve_from_state(4, 2, tol, 5000).second == fourth.second);
+    }
     // skipping open contacts (NlgsSettings::skip_open), in contact order and on the strips: every sweep
     // updates or skips each row, fewer local solves, the same residual, the same bits on any thread count
     struct Solved {

@@ -63,6 +63,8 @@ struct ShearCellSettings {
     double relaxation = NlgsSettings{}.relaxation;  ///< ω of the shear's relaxed NLGS updates (solver/nlgs.hpp; the compaction: 1)
     int skip_open = 0;  ///< about the longest run of sweeps an open contact sits out in the shear (0: off, the
                         ///< default, docs/performance.md, "Skipping open contacts"; the compaction: 0)
+    int check_every = NlgsSettings{}.check_every;  ///< the shear's NLGS tests its tolerance every this many sweeps
+                                                   ///< (solver/nlgs.hpp; the compaction: every sweep)
     double wall_mass = 0.0;          ///< top wall mass (or the Lees–Edwards height's); 0: ρ L d (one layer of grains)
     double loose_fraction = 0.5;     ///< solid fraction of the random placement
     int compaction_max_steps = 20000;  ///< cap on compaction steps
@@ -88,6 +90,7 @@ struct ShearCellSettings {
         require(overlap_correction >= 0.0 && overlap_correction <= 1.0, "shear cell: the overlap correction must lie in [0, 1]");
         require(relaxation > 0.0 && relaxation < 2.0, "shear cell: the relaxation must lie in (0, 2)");
         require(skip_open >= 0 && skip_open <= 4096, "shear cell: skip-open must lie in 0..4096");
+        require(check_every >= 1 && check_every <= 64, "shear cell: check-every must lie in 1..64");
         require(max_strips >= 4 && max_strips <= 64 && max_strips % 4 == 0,
                 "shear cell: max-strips must be a multiple of 4 in 4..64");
     }
@@ -163,6 +166,7 @@ public:
         st.nlgs.tolerance = s_.compaction_tolerance > 0.0 ? s_.compaction_tolerance : s_.tolerance;
         st.nlgs.relaxation = 1.0;  // the same packing whatever the shear's relaxation
         st.nlgs.skip_open = 0;     // and whatever its skipping
+        st.nlgs.check_every = 1;   // or its convergence test
         MoreauJean<S, Coulomb, RoughWall> stepper(Coulomb(0.0), RoughWall{}, st);
         const double v_cap = 0.25 * st.alert / st.dt;
         double window_sum = 0.0, previous_mean = -1.0;
@@ -330,6 +334,7 @@ private:
         st.nlgs.conjugate_gradient = s_.conjugate_gradient;
         st.nlgs.relaxation = s_.relaxation;
         st.nlgs.skip_open = s_.skip_open;
+        st.nlgs.check_every = s_.check_every;
         return st;
     }
 

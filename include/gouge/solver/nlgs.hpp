@@ -12,6 +12,12 @@
 // caused by its own update, and WR_α = W_α R_α the velocity its impulse produces;
 //   quad = sqrt(Σ|ΔU|² / Σ|WR|²),  maxm = max|ΔU| / sqrt(Σ|WR|² / n).
 // The NLGS stops when quad < tol and maxm < 16 tol, or at the iteration cap.
+// With NlgsSettings::check_every = k > 1 (LMGC90 tests convergence every few
+// iterations too) the norms are summed and the test made only on every k-th
+// sweep, on a full sweep that skipping asks for, and on the last sweep the
+// cap allows: the other sweeps skip the norms' arithmetic (about a tenth of an
+// update's cost), and a solve may run up to k − 1 sweeps past the one that
+// first met the tolerance.
 //
 // Relaxation (NlgsSettings::relaxation ω ≠ 1; block successive
 // over-relaxation, the `relax` argument of LMGC90's NLGS): the exact
@@ -66,6 +72,7 @@ namespace detail {
 
 /// Running sums of one iteration's convergence norms.
 struct NormSums {
+    bool measured = true;  ///< whether this sweep sums the norms at all (NlgsSettings::check_every)
     double dU2 = 0.0, WR2 = 0.0, max_dU2 = 0.0;
     std::size_t count = 0;    ///< rows of the sweep, skipped or not
     std::size_t skipped = 0;  ///< of which sat out (open, NlgsSettings::skip_open)
@@ -162,20 +169,22 @@ template <ContactLaw L, RelaxationPolicy X>
     const LocalProblem<D> p = local_problem(r, a, b);
     LocalVector<D> R = L::solve(p, r.law);
     LocalVector<D> dR;
-    double dU2 = 0.0, WR2 = 0.0;
     for (int q = 0; q < D; ++q) dR[q] = R[q] - r.R[q];
-    for (int q = 0; q < D; ++q) {
-        double wr = 0.0, wdr = 0.0;
-        for (int c = 0; c < D; ++c) {
-            wr += r.W[q * D + c] * R[c];
-            wdr += r.W[q * D + c] * dR[c];
+    if (sums.measured) {  // the same for a whole sweep: a branch the predictor gets right
+        double dU2 = 0.0, WR2 = 0.0;
+        for (int q = 0; q < D; ++q) {
+            double wr = 0.0, wdr = 0.0;
+            for (int c = 0; c < D; ++c) {
+                wr += r.W[q * D + c] * R[c];
+                wdr += r.W[q * D + c] * dR[c];
+            }
+            dU2 += wdr * wdr;  // the jump of U the exact update causes
+            WR2 += wr * wr;    // the velocity its impulse produces
         }
-        dU2 += wdr * wdr;  // the jump of U the exact update causes
-        WR2 += wr * wr;    // the velocity its impulse produces
+        sums.dU2 += dU2;
+        sums.WR2 += WR2;
+        sums.max_dU2 = std::max(sums.max_dU2, dU2);
     }
-    sums.dU2 += dU2;
-    sums.WR2 += WR2;
-    sums.max_dU2 = std::max(sums.max_dU2, dU2);
     if constexpr (std::same_as<X, Relaxation> && ProjectingLaw<L>) {
         for (int q = 0; q < D; ++q) R[q] = r.R[q] + relax.omega * dR[q];
         R = L::project(R, r.law);
@@ -229,6 +238,11 @@ struct SkipClock {
         const int intervals = std::max(1, (skip_open + skip_interval - 1) / skip_interval);
         return Skipping{static_cast<std::uint16_t>(intervals), sweep % skip_interval == 0 || full || after_full,
                         sweep == 0, full, &active};
+    }
+    /// Whether sweep `it` sums the norms and tests the tolerance (NlgsSettings::check_every):
+    /// every k-th, a full sweep, and the last one the cap allows.
+    [[nodiscard]] bool measures(int it, const NlgsSettings& s) const {
+        return s.check_every <= 1 || (it + 1) % s.check_every == 0 || full || it + 1 == s.max_iterations;
     }
     /// After a sweep: whether it ends the solve, given that its norms met the tolerance (`met`).
     bool advance(bool met, std::size_t skipped) {
@@ -425,6 +439,7 @@ NlgsResult nlgs(std::span<BodyMotion> motion, const NlgsSettings& s, G&... group
     std::array<std::vector<std::uint32_t>, sizeof...(G)> active;  // each group's active rows under skipping
     for (int it = 0; it < s.max_iterations; ++it) {
         detail::NormSums sums;
+        sums.measured = clock.measures(it, s);
         const bool forward = (it % 2) == 0;
         auto sweep_all = [&]<std::size_t... I>(std::index_sequence<I...>) {
             auto one = [&](auto& g, std::vector<std::uint32_t>& list) {
@@ -447,7 +462,7 @@ NlgsResult nlgs(std::span<BodyMotion> motion, const NlgsSettings& s, G&... group
         res.updates += contacts - sums.skipped;
         res.skipped += sums.skipped;
         res.last_sweep_skipped = sums.skipped;
-        const bool met = detail::converged_norms(sums, res, s);
+        const bool met = sums.measured && detail::converged_norms(sums, res, s);
         if (clock.advance(met, sums.skipped)) {
             res.converged = true;
             break;

@@ -16,6 +16,8 @@ struct NlgsSettings {
     double relaxation = 1.0;  ///< ω ∈ (0, 2) of the relaxed local update Π_K(R_old + ω (R_GS − R_old)) (nlgs.hpp)
     int skip_open = 0;  ///< 0: off; else about the longest run of sweeps an open contact (R = 0) sits out,
                         ///< rounded up to a multiple of 4 (nlgs.hpp; ignored by NNCG)
+    int check_every = 1;  ///< k: the norms are summed and the tolerance tested on every k-th sweep (and on
+                          ///< the full sweeps that skipping asks for, and the last one the cap allows; nlgs.hpp)
 };
 
 /// β, the share of an overlap the gap term β g/h corrects in one step: the
@@ -47,6 +49,7 @@ struct StepSettings {
         require(nlgs.max_iterations >= 1, "step: the iteration cap must be at least 1");
         require(nlgs.relaxation > 0.0 && nlgs.relaxation < 2.0, "step: the relaxation must lie in (0, 2)");
         require(nlgs.skip_open >= 0 && nlgs.skip_open <= 4096, "step: skip-open must lie in 0..4096");
+        require(nlgs.check_every >= 1 && nlgs.check_every <= 64, "step: check-every must lie in 1..64");
         require(threads >= 1 && threads <= 256, "step: threads must lie in 1..256");
         require(max_strips >= 4 && max_strips <= 64 && max_strips % 4 == 0,
                 "step: max-strips must be a multiple of 4 in 4..64");
