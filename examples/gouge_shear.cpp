@@ -87,6 +87,10 @@ int run(const Options& o, Law law) {
                 if (!then.contains(key) || then[key] != value)
                     throw gouge_cli::UsageError(fmt::format("--resume: the checkpoint was written with --{} {}, not {}", key,
                                                         then.contains(key) ? then[key].dump() : "(unset)", value.dump()));
+            for (const auto& [key, value] : then.items())  // a key named only off its default (trajectory_settings)
+                if (!fingerprint.contains(key))
+                    throw gouge_cli::UsageError(fmt::format("--resume: the checkpoint was written with --{} {}, not its "
+                                                            "default", key, value.dump()));
             gouge::load_checkpoint(a, cell);
             st.load(a);
             a.finish();

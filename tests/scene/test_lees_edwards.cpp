@@ -249,7 +249,13 @@ TEST_CASE("Lees-Edwards cell on strips: rows across the boundary swept after the
     ns.tolerance = 2e-5;  // the finest of docs/accuracy.md
     ns.max_iterations = 20000;
     const std::uint32_t height = sys.lees_edwards->body;
-    auto solve = [&](bool on_strips, int threads) {
+    auto solve = [&](bool on_strips, int threads, int check_every = 1, int cap = 0) {
+        NlgsSettings nk = ns;
+        nk.check_every = check_every;
+        if (cap > 0) {  // this many sweeps and no stop
+            nk.max_iterations = cap;
+            nk.tolerance = 1e-300;
+        }
         auto p = inside;
         auto a = across;
         auto w = walls;
@@ -265,9 +271,9 @@ TEST_CASE("Lees-Edwards cell on strips: rows across the boundary swept after the
             row.R = {};
         }
         ImageContacts<Coulomb> images{a, height};
-        const NlgsResult r = on_strips ? strip_nlgs(sched, threads, std::span<BodyMotion>(m), ns, images, p, w)
-                                       : nlgs(std::span<BodyMotion>(m), ns, p, w, images);
-        CHECK(r.converged);
+        const NlgsResult r = on_strips ? strip_nlgs(sched, threads, std::span<BodyMotion>(m), nk, images, p, w)
+                                       : nlgs(std::span<BodyMotion>(m), nk, p, w, images);
+        CHECK(r.converged == (cap == 0));
         const double error = natural_map_error(std::span<const BodyMotion>(m), p, w, images);
         double normal = 0.0;
         for (const auto& row : a.rows) normal += row.R[0];
@@ -284,4 +290,17 @@ TEST_CASE("Lees-Edwards cell on strips: rows across the boundary swept after the
     CHECK(e1 < 1e-4);
     CHECK(e0 < 1e-4);
     CHECK(n1 == Approx(n0).epsilon(0.002));  // 0.11 % apart here
+    // the tolerance tested on two sweeps of every 8 (NlgsSettings::check_every), the serial block and the
+    // images included: the stop on a tested sweep at or after k = 1's, the bits of as many untested sweeps,
+    // the same on 2 threads
+    for (const bool on_strips : {true, false}) {
+        const int every = on_strips ? i1 : i0;
+        const auto [n8, e8, i8, h8] = solve(on_strips, 1, 8);
+        INFO((on_strips ? "strips" : "contact order") << ": " << every << " sweeps testing every one, " << i8
+             << " testing two of every 8");
+        CHECK((i8 % 8 == 0 || i8 % 8 == 7));
+        CHECK(i8 >= every);
+        CHECK(std::get<3>(solve(on_strips, 1, 1, i8)) == h8);
+        if (on_strips) CHECK(std::get<3>(solve(true, 2, 8)) == h8);
+    }
 }

@@ -296,14 +296,25 @@ TEST_CASE("Strip NLGS: the blocks partition the contacts and 1 and 2 threads giv
     const int on_strips = iterations_to_tolerance(true), in_order = iterations_to_tolerance(false);
     INFO("iterations from one state: strips " << on_strips << ", contact order " << in_order);
     CHECK(on_strips < 1.5 * in_order);
-    // testing convergence every 4th sweep (NlgsSettings::check_every), from the same state: the sweeps are
-    // those of the every-sweep test (the norms feed nothing back), so the bits are those of as many sweeps
-    // made without a stop; the stop falls on a 4th sweep, not before the every-sweep test's; any thread count
+    // testing convergence on the last two sweeps of every k (NlgsSettings::check_every), from the same cold state:
+    // the sweeps are those of the every-sweep test (the norms feed nothing back), so the bits and the norms of
+    // the stopping sweep are those of as many sweeps made without a stop; the stop is the first tested sweep
+    // that meets the tolerance, not before the every-sweep test's; the cap's sweep is tested; any thread count
+    auto cold_start = [](auto& group, auto& m) {  // the step's velocities without its impulses, and no warm start
+        for (auto& row : group.rows) {
+            auto minus = row.R;
+            for (double& x : minus) x = -x;
+            detail::apply_impulse(row, minus, m[row.i], m[row.j]);
+            row.R = {};
+        }
+    };
     for (const bool strips : {false, true}) {
         auto solve_from_state = [&](int check_every, int threads, double tolerance, int cap) {
             auto p = pairs;
             auto w = walls;
             auto m = sys.motion;
+            cold_start(p, m);  // a solve of hundreds of sweeps on either sweep order
+            cold_start(w, m);
             NlgsSettings ns;
             ns.max_iterations = cap;
             ns.tolerance = tolerance;
@@ -313,17 +324,37 @@ TEST_CASE("Strip NLGS: the blocks partition the contacts and 1 and 2 threads giv
             return std::pair{r, bits(m, p, w)};
         };
         const double tol = NlgsSettings{}.tolerance;
+        auto met = [&](const NlgsResult& r) { return r.quad < tol && r.maxm < 16.0 * tol; };
         const auto every = solve_from_state(1, 1, tol, 5000);
-        const auto fourth = solve_from_state(4, 1, tol, 5000);
-        INFO((strips ? "strips" : "contact order") << ": every sweep tested " << every.first.iterations
-             << " sweeps, every 4th " << fourth.first.iterations);
         REQUIRE(every.first.converged);
-        REQUIRE(fourth.first.converged);
-        CHECK(fourth.first.iterations % 4 == 0);
-        CHECK(fourth.first.iterations >= every.first.iterations);
-        CHECK(fourth.first.quad < tol);
-        CHECK(solve_from_state(1, 1, 1e-300, fourth.first.iterations).second == fourth.second);
-        if (strips) CHECK(solve_from_state(4, 2, tol, 5000).second == fourth.second);
+        for (const int k : {4, 7}) {  // even and odd
+            const auto tested = solve_from_state(k, 1, tol, 5000);
+            const int n = tested.first.iterations;
+            INFO((strips ? "strips" : "contact order") << ", k = " << k << ": every sweep tested " << every.first.iterations
+                 << " sweeps, the last two of every k " << n);
+            REQUIRE(tested.first.converged);
+            CHECK((n % k == 0 || n % k == k - 1));  // a tested sweep: the last or the one before it of a block
+            CHECK(n >= every.first.iterations);
+            CHECK(n <= every.first.iterations + k);  // this state's norms fall steadily: no long detour
+            const auto untested = solve_from_state(1, 1, 1e-300, n);  // as many sweeps, no stop
+            CHECK(untested.second == tested.second);
+            CHECK(untested.first.quad == tested.first.quad);
+            CHECK(untested.first.maxm == tested.first.maxm);
+            for (int j = every.first.iterations; j < n; ++j)  // no earlier tested sweep met the tolerance
+                if (j % k == 0 || j % k == k - 1) CHECK_FALSE(met(solve_from_state(1, 1, 1e-300, j).first));
+            if (strips) CHECK(solve_from_state(k, 2, tol, 5000).second == tested.second);
+        }
+        // the cap's sweep is tested whatever k: capped at the every-sweep test's stop, a k that would not
+        // test that sweep stops there too
+        const int stop = every.first.iterations;
+        const int wide = (stop % 64 != 0 && stop % 64 != 63) ? 64 : 61;
+        const auto capped = solve_from_state(wide, 1, tol, stop);
+        CHECK(capped.first.converged);
+        CHECK(capped.first.quad == every.first.quad);
+        CHECK(capped.second == every.second);
+        const auto short_cap = solve_from_state(wide, 1, tol, stop - 1);  // its last sweep tested, not met
+        CHECK_FALSE(short_cap.first.converged);
+        CHECK(short_cap.first.quad == solve_from_state(1, 1, 1e-300, stop - 1).first.quad);
     }
     // skipping open contacts (NlgsSettings::skip_open), in contact order and on the strips: every sweep
     // updates or skips each row, fewer local solves, the same residual, the same bits on any thread count
@@ -332,23 +363,16 @@ TEST_CASE("Strip NLGS: the blocks partition the contacts and 1 and 2 threads giv
         double error = 0.0;
         std::uint64_t hash = 0;
     };
-    auto skipping = [&](int skip_open, int threads, bool strips) {
+    auto skipping = [&](int skip_open, int threads, bool strips, int check_every = 1) {
         auto p = pairs;
         auto w = walls;
         auto m = sys.motion;
-        auto cold_start = [&](auto& group) {  // the step's velocities without its impulses, and no warm start
-            for (auto& row : group.rows) {
-                auto minus = row.R;
-                for (double& x : minus) x = -x;
-                detail::apply_impulse(row, minus, m[row.i], m[row.j]);
-                row.R = {};
-            }
-        };
-        cold_start(p);
-        cold_start(w);
+        cold_start(p, m);
+        cold_start(w, m);
         NlgsSettings ns;
         ns.max_iterations = 5000;
         ns.skip_open = skip_open;
+        ns.check_every = check_every;
         Solved out;
         out.result = strips ? strip_nlgs(sched, threads, std::span<BodyMotion>(m), ns, p, w)
                             : nlgs(std::span<BodyMotion>(m), ns, p, w);
@@ -373,5 +397,12 @@ TEST_CASE("Strip NLGS: the blocks partition the contacts and 1 and 2 threads giv
             CHECK(skipping(64, 2, true).hash == skipped.hash);
             CHECK(skipping(64, 3, true).hash == skipped.hash);
         }
+        // with the tolerance tested on two sweeps of every 8: still a stop on a full sweep (the lambda
+        // requires it) that meets the tolerance, and the same bits on any thread count
+        const Solved sparse = skipping(64, 1, strips, 8);
+        INFO("skipping with check_every 8: " << sparse.result.iterations << " sweeps against " << skipped.result.iterations);
+        CHECK(sparse.result.quad < NlgsSettings{}.tolerance);
+        CHECK(sparse.error < 2.0 * plain.error);
+        if (strips) CHECK(skipping(64, 2, true, 8).hash == sparse.hash);
     }
 }

@@ -12,12 +12,15 @@
 // caused by its own update, and WR_α = W_α R_α the velocity its impulse produces;
 //   quad = sqrt(Σ|ΔU|² / Σ|WR|²),  maxm = max|ΔU| / sqrt(Σ|WR|² / n).
 // The NLGS stops when quad < tol and maxm < 16 tol, or at the iteration cap.
-// With NlgsSettings::check_every = k > 1 (LMGC90 tests convergence every few
-// iterations too) the norms are summed and the test made only on every k-th
-// sweep, on a full sweep that skipping asks for, and on the last sweep the
-// cap allows: the other sweeps skip the norms' arithmetic (about a tenth of an
-// update's cost), and a solve may run up to k − 1 sweeps past the one that
-// first met the tolerance.
+// With NlgsSettings::check_every = k > 2 (LMGC90 tests convergence once per
+// block of gs_it1 iterations too) the norms are summed and the test made only
+// on the last two sweeps of every k (one forward, one backward), on a full
+// sweep that skipping asks for, and on the last sweep the cap allows: the
+// other sweeps skip the norms' arithmetic (about a tenth of an update's
+// cost). The norms feed nothing back, so the sweeps are those of k = 1 and
+// the solve stops on the first tested sweep that meets the tolerance, at or
+// after the sweep where k = 1 stops (the norms are not monotone: not always
+// within k sweeps of it).
 //
 // Relaxation (NlgsSettings::relaxation ω ≠ 1; block successive
 // over-relaxation, the `relax` argument of LMGC90's NLGS): the exact
@@ -239,10 +242,13 @@ struct SkipClock {
         return Skipping{static_cast<std::uint16_t>(intervals), sweep % skip_interval == 0 || full || after_full,
                         sweep == 0, full, &active};
     }
-    /// Whether sweep `it` sums the norms and tests the tolerance (NlgsSettings::check_every):
-    /// every k-th, a full sweep, and the last one the cap allows.
+    /// Whether sweep `it` sums the norms and tests the tolerance (NlgsSettings::check_every = k):
+    /// the last two sweeps of every k (one forward, one backward: the two directions' norms
+    /// differ, and a test of one direction alone can stop far later), a full sweep, and the
+    /// last one the cap allows. k = 1 and 2 test every sweep.
     [[nodiscard]] bool measures(int it, const NlgsSettings& s) const {
-        return s.check_every <= 1 || (it + 1) % s.check_every == 0 || full || it + 1 == s.max_iterations;
+        const int k = s.check_every, place = (it + 1) % k;  // 0 on a block's last sweep
+        return k <= 2 || place == 0 || place == k - 1 || full || it + 1 == s.max_iterations;
     }
     /// After a sweep: whether it ends the solve, given that its norms met the tolerance (`met`).
     bool advance(bool met, std::size_t skipped) {
@@ -467,7 +473,7 @@ NlgsResult nlgs(std::span<BodyMotion> motion, const NlgsSettings& s, G&... group
             res.converged = true;
             break;
         }
-        if (cg) cg->extrapolate(motion, groups...);
+        if (cg && it + 1 < s.max_iterations) cg->extrapolate(motion, groups...);  // not after the last sweep
     }
     return res;
 }
