@@ -83,14 +83,16 @@ int run(const Options& o, Law law) {
             std::string saved;
             a.get(saved);
             const auto then = nlohmann::json::parse(saved);
-            for (const auto& [key, value] : fingerprint.items())
-                if (!then.contains(key) || then[key] != value)
+            for (const auto& [key, value] : fingerprint.items()) {
+                const nlohmann::json was = then.contains(key) ? then[key] : value_before_the_option(key);
+                if (was != value)
                     throw gouge_cli::UsageError(fmt::format("--resume: the checkpoint was written with --{} {}, not {}", key,
-                                                        then.contains(key) ? then[key].dump() : "(unset)", value.dump()));
-            for (const auto& [key, value] : then.items())  // a key named only off its default (trajectory_settings)
+                                                            was.is_null() ? "(unset)" : was.dump(), value.dump()));
+            }
+            for (const auto& [key, value] : then.items())  // an option this program does not know
                 if (!fingerprint.contains(key))
-                    throw gouge_cli::UsageError(fmt::format("--resume: the checkpoint was written with --{} {}, not its "
-                                                            "default", key, value.dump()));
+                    throw gouge_cli::UsageError(fmt::format("--resume: the checkpoint was written with --{} {}, an option "
+                                                            "this gouge-shear does not have", key, value.dump()));
             gouge::load_checkpoint(a, cell);
             st.load(a);
             a.finish();

@@ -54,8 +54,9 @@ def main():
     ap.add_argument("--max-strips", type=int, default=64, help="at most this many strips (a multiple of 4 in 4..64)")
     ap.add_argument("--skip-open", type=int, default=gouge.ShearCellSettings().skip_open,
                     help="longest run of sweeps an open contact sits out in the probe (0: off; default: the cell's)")
-    ap.add_argument("--check-every", type=int, default=1,
-                    help="the probe's NLGS tests its tolerance every this many sweeps (1..64)")
+    ap.add_argument("--check-every", type=int, default=gouge.ShearCellSettings().check_every,
+                    help="the probe's NLGS tests its tolerance on the last two sweeps of every this many (1..64; "
+                         "default: the cell's)")
     ap.add_argument("--state", help="keep the prepared state in this file; read it if it exists")
     a = ap.parse_args()
     if not 0.0 < a.relaxation < 2.0:

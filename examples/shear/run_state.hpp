@@ -63,17 +63,21 @@ inline constexpr std::uint32_t checkpoint_version = 3;  // 3: eight stage times
 /// be given the same (not --threads: any count gives the same trajectory).
 inline nlohmann::json trajectory_settings(const Options& o) {
     const auto& c = o.cell;
-    nlohmann::json j = {{"particles", c.particles}, {"dmin", c.d_min}, {"dmax", c.d_max}, {"width", c.width},
+    return {{"particles", c.particles}, {"dmin", c.d_min}, {"dmax", c.d_max}, {"width", c.width},
             {"pressure", c.pressure}, {"inertial-number", c.inertial_number}, {"strain", c.strain},
             {"strain-per-step", c.strain_per_step}, {"dt", c.dt}, {"theta", c.theta},
             {"overlap-correction", c.overlap_correction}, {"alert", c.alert}, {"tol", c.tolerance},
-            {"max-iter", c.max_iterations}, {"conjugate-gradient", c.conjugate_gradient}, {"relaxation", c.relaxation}, {"skip-open", c.skip_open}, {"max-strips", c.max_strips}, {"wall-mass", c.wall_mass}, {"seed", c.seed}, {"mu-s", o.mu_s},
+            {"max-iter", c.max_iterations}, {"conjugate-gradient", c.conjugate_gradient}, {"relaxation", c.relaxation}, {"skip-open", c.skip_open}, {"check-every", c.check_every}, {"max-strips", c.max_strips}, {"wall-mass", c.wall_mass}, {"seed", c.seed}, {"mu-s", o.mu_s},
             {"mu-r", o.mu_r}, {"shape", o.shape}, {"sides", o.sides}, {"vtk-every", o.vtk_every},
             {"bulk-margin", o.bulk_margin}, {"cell", o.cell_kind},
             {"profile-classes", o.profile_classes}, {"version", gouge::version_string}};
-    // added later: named only where it differs from the behaviour before it, so that older checkpoints resume
-    if (c.check_every != 1) j["check-every"] = c.check_every;
-    return j;
+}
+
+/// The value of a trajectory setting added after checkpoints were first written, for a
+/// checkpoint written before it (whose fingerprint lacks the key); null for the others.
+inline nlohmann::json value_before_the_option(const std::string& key) {
+    if (key == "check-every") return 1;  // every sweep was tested
+    return nullptr;
 }
 
 }  // namespace gouge_shear

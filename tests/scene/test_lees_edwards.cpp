@@ -217,6 +217,7 @@ TEST_CASE("Lees-Edwards cell on strips: rows across the boundary swept after the
     s.particles = 300;
     s.seed = 3;
     s.lees_edwards = true;
+    s.check_every = 1;  // the state whose two solves below agree to 0.11 % (with --check-every 16: 0.34 %, another state)
     auto shear = [&](int threads, double strain) {
         ShearCellSettings t = s;
         t.threads = threads;
@@ -246,6 +247,7 @@ TEST_CASE("Lees-Edwards cell on strips: rows across the boundary swept after the
                                                std::span<const BodyMotion>(sys.motion), sys.box, inside, walls);
     REQUIRE(sched.usable());
     NlgsSettings ns;
+    ns.check_every = 1;
     ns.tolerance = 2e-5;  // the finest of docs/accuracy.md
     ns.max_iterations = 20000;
     const std::uint32_t height = sys.lees_edwards->body;

@@ -63,8 +63,8 @@ struct ShearCellSettings {
     double relaxation = NlgsSettings{}.relaxation;  ///< ω of the shear's relaxed NLGS updates (solver/nlgs.hpp; the compaction: 1)
     int skip_open = 0;  ///< about the longest run of sweeps an open contact sits out in the shear (0: off, the
                         ///< default, docs/performance.md, "Skipping open contacts"; the compaction: 0)
-    int check_every = NlgsSettings{}.check_every;  ///< the shear's NLGS tests its tolerance every this many sweeps
-                                                   ///< (solver/nlgs.hpp; the compaction: every sweep)
+    int check_every = NlgsSettings{}.check_every;  ///< the shear's NLGS tests its tolerance on the last two sweeps
+                                                   ///< of every this many (solver/nlgs.hpp; the compaction: every sweep)
     double wall_mass = 0.0;          ///< top wall mass (or the Lees–Edwards height's); 0: ρ L d (one layer of grains)
     double loose_fraction = 0.5;     ///< solid fraction of the random placement
     int compaction_max_steps = 20000;  ///< cap on compaction steps

@@ -426,8 +426,8 @@ private:
 /// NLGS over all the given groups (ContactGroup, or ImageContacts of a
 /// Lees–Edwards cell) until converged or capped; with
 /// `s.conjugate_gradient`, each sweep is followed by the NNCG extrapolation
-/// (detail::ConjugateGradient) and no contact is skipped (s.skip_open is
-/// ignored). A solve whose last allowed sweep met the tolerance with contacts
+/// (detail::ConjugateGradient), no contact is skipped (s.skip_open is
+/// ignored) and every sweep is tested (s.check_every is ignored). A solve whose last allowed sweep met the tolerance with contacts
 /// sitting out reports converged = false: it did not end on a full sweep.
 template <class... G>
 NlgsResult nlgs(std::span<BodyMotion> motion, const NlgsSettings& s, G&... groups) {
@@ -440,12 +440,15 @@ NlgsResult nlgs(std::span<BodyMotion> motion, const NlgsSettings& s, G&... group
     std::optional<detail::ConjugateGradient<G...>> cg;
     if (s.conjugate_gradient) cg.emplace(groups...);
     NlgsSettings sweeping = s;
-    if (s.conjugate_gradient) sweeping.skip_open = 0;  // NNCG extrapolates every row: no skipping
+    if (s.conjugate_gradient) {
+        sweeping.skip_open = 0;    // NNCG extrapolates every row: no skipping
+        sweeping.check_every = 1;  // and its norms jump with the extrapolations: tested on every sweep
+    }
     detail::SkipClock clock;
     std::array<std::vector<std::uint32_t>, sizeof...(G)> active;  // each group's active rows under skipping
     for (int it = 0; it < s.max_iterations; ++it) {
         detail::NormSums sums;
-        sums.measured = clock.measures(it, s);
+        sums.measured = clock.measures(it, sweeping);
         const bool forward = (it % 2) == 0;
         auto sweep_all = [&]<std::size_t... I>(std::index_sequence<I...>) {
             auto one = [&](auto& g, std::vector<std::uint32_t>& list) {

@@ -16,8 +16,9 @@ struct NlgsSettings {
     double relaxation = 1.0;  ///< ω ∈ (0, 2) of the relaxed local update Π_K(R_old + ω (R_GS − R_old)) (nlgs.hpp)
     int skip_open = 0;  ///< 0: off; else about the longest run of sweeps an open contact (R = 0) sits out,
                         ///< rounded up to a multiple of 4 (nlgs.hpp; ignored by NNCG)
-    int check_every = 1;  ///< k: the norms are summed and the tolerance tested on every k-th sweep (and on
-                          ///< the full sweeps that skipping asks for, and the last one the cap allows; nlgs.hpp)
+    int check_every = 1;  ///< k: the norms are summed and the tolerance tested on the last two sweeps of every k (and on
+                          ///< the full sweeps that skipping asks for, and the last one the cap allows; 1 or 2:
+                          ///< every sweep; nlgs.hpp, docs/method.md; ignored by NNCG)
 };
 
 /// β, the share of an overlap the gap term β g/h corrects in one step: the
