@@ -96,7 +96,7 @@ inline void declare_options(CLI::App& app, Options& o) {
            0, 4096);
     number(app, "check-every", c.check_every,
            "test the NLGS tolerance on the last two sweeps of every this many, one of each direction (the norms "
-           "are summed on those only; 1 or 2: every sweep; docs/method.md)",
+           "are summed on those only; 1 or 2: every sweep; ignored by --conjugate-gradient; docs/method.md)",
            1, 64);
     number(app, "wall-mass", c.wall_mass, "mass of the top wall, or of the Lees-Edwards cell's height (0: rho L d)", 0.0, 1e12);
     number(app, "seed", c.seed, "random seed", 0, 9.2e18);

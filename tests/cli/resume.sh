@@ -92,6 +92,38 @@ refuse "checkpoint was written with --check-every 1, not 4" --particles 60 --str
 refuse "checkpoint was written with --check-every 4, not 1" --particles 60 --strain 0.03 --out "$work/e" --resume
 refuse "checkpoint was written with --check-every 4, not 5" --particles 60 --strain 0.03 --check-every 5 \
   --out "$work/e" --resume
+# a checkpoint of before --check-every (its fingerprint without the key) resumes as k = 1, and one that names
+# an option this program does not have is refused: the fingerprint (the payload's first string) rewritten
+fingerprint() {  # fingerprint in out python-expression-on-j
+  /usr/bin/python3 - "$1" "$2" "$3" <<'PY'
+import json, struct, sys
+src, dst, edit = sys.argv[1], sys.argv[2], sys.argv[3]
+raw = open(src, "rb").read()
+head, n = raw[:12], struct.unpack_from("<Q", raw, 12)[0]
+payload = raw[20:20 + n]
+size = struct.unpack_from("<Q", payload, 0)[0]
+j = json.loads(payload[8:8 + size])
+exec(edit)
+text = json.dumps(j, separators=(",", ":")).encode()
+payload = struct.pack("<Q", len(text)) + text + payload[8 + size:]
+h = 1469598103934665603
+for byte in payload:
+    h = ((h ^ byte) * 1099511628211) & 0xFFFFFFFFFFFFFFFF
+open(dst, "wb").write(head + struct.pack("<Q", len(payload)) + payload + struct.pack("<Q", h))
+PY
+}
+mkdir -p "$work/old" "$work/alien"
+fingerprint "$work/good.bin" "$work/old/checkpoint.bin" 'del j["check-every"]'
+refuse "checkpoint was written with --check-every 1, not 4" --particles 60 --strain 0.03 --check-every 4 \
+  --out "$work/old" --resume
+if "$exe" --particles 60 --strain 0.03 --quiet --out "$work/old" --resume >/dev/null 2>&1; then
+  echo "ok   a checkpoint without check-every resumes as --check-every 1"
+else
+  echo "FAIL: a checkpoint without check-every did not resume"; fail=1
+fi
+fingerprint "$work/good.bin" "$work/alien/checkpoint.bin" 'j["frobnicate"] = 3'
+refuse "checkpoint was written with --frobnicate 3, an option this gouge-shear does not have" --particles 60 \
+  --strain 0.03 --out "$work/alien" --resume
 /usr/bin/python3 -c "
 import sys; p = sys.argv[1]; b = bytearray(open(p, 'rb').read()); b[len(b) // 2] ^= 0x40; open(p, 'wb').write(b)" \
   "$work/c/checkpoint.bin"

@@ -281,11 +281,22 @@ TEST_CASE("Strip NLGS: the blocks partition the contacts and 1 and 2 threads giv
     CHECK(i1 == i2);
     CHECK(c1 == c2);
     CHECK(e1 == e2);
-    // from the same state, the strips keep Gauss-Seidel's convergence against one sweep in contact order
+    auto cold_start = [](auto& group, auto& m) {  // the step's velocities without its impulses, and no warm start
+        for (auto& row : group.rows) {
+            auto minus = row.R;
+            for (double& x : minus) x = -x;
+            detail::apply_impulse(row, minus, m[row.i], m[row.j]);
+            row.R = {};
+        }
+    };
+    // from the same cold state, the strips keep Gauss-Seidel's convergence against one sweep in contact order
+    // (from the step's own warm start the strips, which solved it, need 3 sweeps: no comparison)
     auto iterations_to_tolerance = [&](bool on_strips) {
         auto p = pairs;
         auto w = walls;
         auto m = sys.motion;
+        cold_start(p, m);
+        cold_start(w, m);
         NlgsSettings ns;
         ns.max_iterations = 5000;
         const NlgsResult r = on_strips ? strip_nlgs(sched, 2, std::span<BodyMotion>(m), ns, p, w)
@@ -300,14 +311,6 @@ TEST_CASE("Strip NLGS: the blocks partition the contacts and 1 and 2 threads giv
     // the sweeps are those of the every-sweep test (the norms feed nothing back), so the bits and the norms of
     // the stopping sweep are those of as many sweeps made without a stop; the stop is the first tested sweep
     // that meets the tolerance, not before the every-sweep test's; the cap's sweep is tested; any thread count
-    auto cold_start = [](auto& group, auto& m) {  // the step's velocities without its impulses, and no warm start
-        for (auto& row : group.rows) {
-            auto minus = row.R;
-            for (double& x : minus) x = -x;
-            detail::apply_impulse(row, minus, m[row.i], m[row.j]);
-            row.R = {};
-        }
-    };
     for (const bool strips : {false, true}) {
         auto solve_from_state = [&](int check_every, int threads, double tolerance, int cap) {
             auto p = pairs;
@@ -348,6 +351,7 @@ TEST_CASE("Strip NLGS: the blocks partition the contacts and 1 and 2 threads giv
         // test that sweep stops there too
         const int stop = every.first.iterations;
         const int wide = (stop % 64 != 0 && stop % 64 != 63) ? 64 : 61;
+        REQUIRE((stop % wide != 0 && stop % wide != wide - 1));  // k = 1's stop is not a tested sweep of `wide`
         const auto capped = solve_from_state(wide, 1, tol, stop);
         CHECK(capped.first.converged);
         CHECK(capped.first.quad == every.first.quad);
@@ -402,6 +406,7 @@ TEST_CASE("Strip NLGS: the blocks partition the contacts and 1 and 2 threads giv
         const Solved sparse = skipping(64, 1, strips, 8);
         INFO("skipping with check_every 8: " << sparse.result.iterations << " sweeps against " << skipped.result.iterations);
         CHECK(sparse.result.quad < NlgsSettings{}.tolerance);
+        CHECK(sparse.result.maxm < 16.0 * NlgsSettings{}.tolerance);
         CHECK(sparse.error < 2.0 * plain.error);
         if (strips) CHECK(skipping(64, 2, true, 8).hash == sparse.hash);
     }

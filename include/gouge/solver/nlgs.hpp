@@ -17,10 +17,12 @@
 // on the last two sweeps of every k (one forward, one backward), on a full
 // sweep that skipping asks for, and on the last sweep the cap allows: the
 // other sweeps skip the norms' arithmetic (about a tenth of an update's
-// cost). The norms feed nothing back, so the sweeps are those of k = 1 and
-// the solve stops on the first tested sweep that meets the tolerance, at or
-// after the sweep where k = 1 stops (the norms are not monotone: not always
-// within k sweeps of it).
+// cost). Without skipping the norms feed nothing back, so the sweeps are
+// those of k = 1 and the solve stops on the first tested sweep that meets the
+// tolerance, at or after the sweep where k = 1 stops (the norms are not
+// monotone: not always within k sweeps of it). With skipping, the full sweep
+// that a met tolerance asks for comes only after a tested sweep, so the
+// sweeps part from k = 1's there.
 //
 // Relaxation (NlgsSettings::relaxation ω ≠ 1; block successive
 // over-relaxation, the `relax` argument of LMGC90's NLGS): the exact
