@@ -244,13 +244,13 @@ struct SkipClock {
         return Skipping{static_cast<std::uint16_t>(intervals), sweep % skip_interval == 0 || full || after_full,
                         sweep == 0, full, &active};
     }
-    /// Whether sweep `it` sums the norms and tests the tolerance (NlgsSettings::check_every = k):
+    /// Whether the coming sweep sums the norms and tests the tolerance (NlgsSettings::check_every = k):
     /// the last two sweeps of every k (one forward, one backward: the two directions' norms
     /// differ, and a test of one direction alone can stop far later), a full sweep, and the
     /// last one the cap allows. k = 1 and 2 test every sweep.
-    [[nodiscard]] bool measures(int it, const NlgsSettings& s) const {
-        const int k = s.check_every, place = (it + 1) % k;  // 0 on a block's last sweep
-        return k <= 2 || place == 0 || place == k - 1 || full || it + 1 == s.max_iterations;
+    [[nodiscard]] bool measures(const NlgsSettings& s) const {
+        const int k = s.check_every, place = (sweep + 1) % k;  // 0 on a block's last sweep
+        return k <= 2 || place == 0 || place == k - 1 || full || sweep + 1 == s.max_iterations;
     }
     /// After a sweep: whether it ends the solve, given that its norms met the tolerance (`met`).
     bool advance(bool met, std::size_t skipped) {
@@ -450,7 +450,7 @@ NlgsResult nlgs(std::span<BodyMotion> motion, const NlgsSettings& s, G&... group
     std::array<std::vector<std::uint32_t>, sizeof...(G)> active;  // each group's active rows under skipping
     for (int it = 0; it < s.max_iterations; ++it) {
         detail::NormSums sums;
-        sums.measured = clock.measures(it, sweeping);
+        sums.measured = clock.measures(sweeping);
         const bool forward = (it % 2) == 0;
         auto sweep_all = [&]<std::size_t... I>(std::index_sequence<I...>) {
             auto one = [&](auto& g, std::vector<std::uint32_t>& list) {

@@ -166,10 +166,10 @@ NlgsResult strip_nlgs_impl(const StripSchedule& sched, int threads, std::span<Bo
     std::array<std::vector<std::vector<std::uint32_t>>, sizeof...(L)> block_active;
     for (auto& a : block_active) a.resize(s.skip_open > 0 ? serial_block + 1 : 0);
     // one thread's sweep over flat block `blk`, into that block's sums
-    auto sweep_block = [&](std::size_t blk, bool forward, const detail::SkipClock& clock, bool measured,
+    auto sweep_block = [&](std::size_t blk, bool forward, const detail::SkipClock& clock,
                            std::vector<detail::NormSums>& out) {
         detail::NormSums mine;
-        mine.measured = measured;
+        mine.measured = clock.measures(s);
         auto one = [&](auto& /*group*/, auto index) {
             constexpr std::size_t I = decltype(index)::value;
             using Law = std::tuple_element_t<I, std::tuple<L...>>;
@@ -184,9 +184,9 @@ NlgsResult strip_nlgs_impl(const StripSchedule& sched, int threads, std::span<Bo
             detail::reverse_each(one, groups...);
         out[blk] = mine;
     };
-    auto sweep_images = [&](bool forward, bool measured, std::vector<detail::NormSums>& out) {
+    auto sweep_images = [&](bool forward, const detail::SkipClock& clock, std::vector<detail::NormSums>& out) {
         detail::NormSums mine;
-        mine.measured = measured;
+        mine.measured = clock.measures(s);
         if constexpr (with_images) {
             ImageContacts<ImageLaw> local_images{image_rows, height_slot};
             detail::with_relaxation(s.relaxation,
@@ -197,13 +197,12 @@ NlgsResult strip_nlgs_impl(const StripSchedule& sched, int threads, std::span<Bo
     auto one_thread = [&](int t, int team) {  // team: the threads OpenMP gave (at most T)
         NlgsResult mine;
         detail::SkipClock clock;  // every thread advances it from the same sums
-        bool measured = true;  // this sweep's (SkipClock::measures: the same on every thread)
         auto sweep_phase = [&](int p, bool forward, std::vector<detail::NormSums>& out) {
             const auto [from, to] = detail::block_share(sched.block_count(p), t, team);
             if (forward)
-                for (std::size_t k = from; k < to; ++k) sweep_block(first[p] + k, true, clock, measured, out);
+                for (std::size_t k = from; k < to; ++k) sweep_block(first[p] + k, true, clock, out);
             else
-                for (std::size_t k = to; k-- > from;) sweep_block(first[p] + k, false, clock, measured, out);
+                for (std::size_t k = to; k-- > from;) sweep_block(first[p] + k, false, clock, out);
         };
         auto barrier = [] {
 #ifdef _OPENMP
@@ -213,21 +212,20 @@ NlgsResult strip_nlgs_impl(const StripSchedule& sched, int threads, std::span<Bo
         for (int it = 0; it < s.max_iterations; ++it) {
             const bool forward = (it % 2) == 0;
             auto& out = sums[it % 2];
-            measured = clock.measures(it, s);
             if (forward) {
                 for (int p = 0; p < StripSchedule::phases; ++p) {
                     sweep_phase(p, true, out);
                     if (p < 2 || has_serial) barrier();
                 }
                 if (has_serial && t == 0) {
-                    sweep_block(serial_block, true, clock, measured, out);
-                    sweep_images(true, measured, out);
+                    sweep_block(serial_block, true, clock, out);
+                    sweep_images(true, clock, out);
                 }
             } else {
                 if (has_serial) {
                     if (t == 0) {
-                        sweep_images(false, measured, out);
-                        sweep_block(serial_block, false, clock, measured, out);
+                        sweep_images(false, clock, out);
+                        sweep_block(serial_block, false, clock, out);
                     }
                     barrier();
                 }
@@ -243,7 +241,7 @@ NlgsResult strip_nlgs_impl(const StripSchedule& sched, int threads, std::span<Bo
             mine.updates += contacts - total.skipped;
             mine.skipped += total.skipped;
             mine.last_sweep_skipped = total.skipped;
-            const bool met = measured && detail::converged_norms(total, mine, s);
+            const bool met = clock.measures(s) && detail::converged_norms(total, mine, s);  // before advance()
             if (clock.advance(met, total.skipped)) {
                 mine.converged = true;
                 break;
