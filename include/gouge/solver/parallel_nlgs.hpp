@@ -17,6 +17,7 @@
 // cores). Without OpenMP the same code runs on one thread.
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <tuple>
@@ -60,6 +61,40 @@ inline std::pair<std::size_t, std::size_t> block_share(std::size_t n, int t, int
     const auto tt = static_cast<std::size_t>(t), TT = static_cast<std::size_t>(T);
     return {n * tt / TT, n * (tt + 1) / TT};
 }
+
+/// The thread whose share (block_share) of n blocks among T threads holds block k.
+inline int block_owner(std::size_t k, std::size_t n, int T) {
+    int t = 0;
+    while (t + 1 < T && block_share(n, t + 1, T).first <= k) ++t;
+    return t;
+}
+
+/// Point-to-point flags between the strips' phases: thread t publishes the
+/// iteration whose first phase it has swept, and a thread that needs a
+/// neighbour's strips waits for that iteration's flag (release/acquire, so the
+/// neighbour's velocities are visible). Each flag has a cache line of its own.
+class PhaseProgress {
+public:
+    explicit PhaseProgress(int threads) : flags_(static_cast<std::size_t>(threads)) {}
+    void publish(int t, int iteration) {
+        flags_[static_cast<std::size_t>(t)].done.store(iteration + 1, std::memory_order_release);
+    }
+    void wait_for(int t, int iteration) const {
+        const auto& flag = flags_[static_cast<std::size_t>(t)].done;
+        while (flag.load(std::memory_order_acquire) <= iteration) pause();
+    }
+
+private:
+    struct alignas(64) Flag {
+        std::atomic<int> done{0};
+    };
+    static void pause() {
+#if defined(__x86_64__) || defined(__i386__)
+        __builtin_ia32_pause();
+#endif
+    }
+    std::vector<Flag> flags_;
+};
 
 }  // namespace detail
 
@@ -194,6 +229,7 @@ NlgsResult strip_nlgs_impl(const StripSchedule& sched, int threads, std::span<Bo
         }
         out[image_block] = mine;
     };
+    detail::PhaseProgress progress(T);
     auto one_thread = [&](int t, int team) {  // team: the threads OpenMP gave (at most T)
         NlgsResult mine;
         detail::SkipClock clock;  // every thread advances it from the same sums
@@ -209,17 +245,46 @@ NlgsResult strip_nlgs_impl(const StripSchedule& sched, int threads, std::span<Bo
 #pragma omp barrier
 #endif
         };
+        // phases 0 and 1 meet by flags, not a barrier: forward, a thread's phase-1 blocks but the last
+        // touch only its own phase-0 strips, and its last one waits for the thread that owns the next
+        // phase-0 block; backward, its phase-0 blocks but the last (block `from`, swept last) need only its
+        // own phase-1 blocks, and that one waits for the owner of phase-1 block from − 1.
+        const std::size_t own_from = detail::block_share(half, t, team).first;
+        const std::size_t own_to = detail::block_share(half, t, team).second;
+        const int next_owner = detail::block_owner(own_to % half, half, team);
+        const int previous_owner = detail::block_owner((own_from + half - 1) % half, half, team);
+        auto sweep_phase_0_then_1 = [&](int it, std::vector<detail::NormSums>& out) {
+            for (std::size_t k = own_from; k < own_to; ++k) sweep_block(first[0] + k, true, clock, out);
+            progress.publish(t, it);
+            for (std::size_t k = own_from; k < own_to; ++k) {
+                if (k + 1 == own_to) progress.wait_for(next_owner, it);
+                sweep_block(first[1] + k, true, clock, out);
+            }
+        };
+        auto sweep_phase_1_then_0 = [&](int it, std::vector<detail::NormSums>& out) {
+            for (std::size_t k = own_to; k-- > own_from;) sweep_block(first[1] + k, false, clock, out);
+            progress.publish(t, it);
+            for (std::size_t k = own_to; k-- > own_from;) {
+                if (k == own_from) progress.wait_for(previous_owner, it);
+                sweep_block(first[0] + k, false, clock, out);
+            }
+        };
+        const bool has_free_walls = sched.block_count(2) > 0;
         for (int it = 0; it < s.max_iterations; ++it) {
             const bool forward = (it % 2) == 0;
             auto& out = sums[it % 2];
             if (forward) {
-                for (int p = 0; p < StripSchedule::phases; ++p) {
-                    sweep_phase(p, true, out);
-                    if (p < 2 || has_serial) barrier();
+                sweep_phase_0_then_1(it, out);
+                if (has_free_walls) {
+                    barrier();
+                    sweep_phase(2, true, out);
                 }
-                if (has_serial && t == 0) {
-                    sweep_block(serial_block, true, clock, out);
-                    sweep_images(true, clock, out);
+                if (has_serial) {
+                    barrier();
+                    if (t == 0) {
+                        sweep_block(serial_block, true, clock, out);
+                        sweep_images(true, clock, out);
+                    }
                 }
             } else {
                 if (has_serial) {
@@ -229,10 +294,11 @@ NlgsResult strip_nlgs_impl(const StripSchedule& sched, int threads, std::span<Bo
                     }
                     barrier();
                 }
-                for (int p = StripSchedule::phases - 1; p >= 0; --p) {
-                    sweep_phase(p, false, out);
-                    if (p > 0) barrier();
+                if (has_free_walls) {
+                    sweep_phase(2, false, out);
+                    barrier();
                 }
+                sweep_phase_1_then_0(it, out);
             }
             barrier();  // the iteration is over: everyone reads the same sums
             detail::NormSums total;
