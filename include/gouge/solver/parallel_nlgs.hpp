@@ -6,9 +6,14 @@
 // trajectory therefore depends on the schedule (fixed by the scene), not on
 // T: --threads 1 and --threads 2 give the same state hash.
 //
-// One iteration, forward: phase 0, barrier, phase 1, barrier, phase 2,
-// barrier, the serial contacts (thread 0), barrier; backward sweeps run the
-// phases, their blocks and every list in reverse. A Lees–Edwards cell's
+// One iteration, forward: phase 0, then phase 1, then (after a barrier) phase
+// 2 if there are free walls, then (after a barrier) the serial contacts on
+// thread 0 if there are any, then a barrier; backward sweeps run the phases,
+// their blocks and every list in reverse. Phases 0 and 1 meet by point-to-point
+// flags, not a barrier: a thread's boundary blocks touch only its own strips
+// except the last one, which waits for the one neighbour that owns the other
+// strip (PhaseProgress). The order of every two updates that share a body is
+// the barriers' order, so the bits are the same. A Lees–Edwards cell's
 // contacts across its sliding boundary (image_contacts.hpp) all load the
 // cell's height, one body: they are swept after the serial list, on thread 0. Thread t of T sweeps the
 // blocks [t B / T, (t + 1) B / T) of a phase of B blocks (a static partition).
