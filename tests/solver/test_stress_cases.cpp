@@ -245,17 +245,35 @@ TEST_CASE("Strip NLGS: the blocks partition the contacts and 1 and 2 threads giv
         return h;
     };
     // one solve from the same state on 1, 2 and 3 threads: the same impulses and velocities, bit for bit
-    auto solve = [&](int threads) {
+    auto solve = [&](int threads, const StripSchedule& schedule) {
         auto p = pairs;
         auto w = walls;
         auto m = sys.motion;
         NlgsSettings ns;
         ns.max_iterations = 50;
-        const NlgsResult r = strip_nlgs(sched, threads, std::span<BodyMotion>(m), ns, p, w);
+        const NlgsResult r = strip_nlgs(schedule, threads, std::span<BodyMotion>(m), ns, p, w);
         return std::make_pair(r.iterations, bits(m, p, w));
     };
-    CHECK(solve(1) == solve(2));
-    CHECK(solve(1) == solve(3));
+    CHECK(solve(1, sched) == solve(2, sched));
+    CHECK(solve(1, sched) == solve(3, sched));
+    // the velocities laid out strip by strip from the bottom up: a permutation of the particles; the
+    // layout moves memory, not arithmetic, so the particles' own order gives the same bits
+    REQUIRE(sched.strip_order.size() == sys.pose.size());
+    std::vector<char> seen(sys.pose.size(), 0);
+    for (std::size_t k = 0; k < sched.strip_order.size(); ++k) {
+        const std::uint32_t b = sched.strip_order[k];
+        REQUIRE(b < seen.size());
+        CHECK_FALSE(seen[b]);
+        seen[b] = 1;
+        if (k == 0) continue;
+        const std::uint32_t a = sched.strip_order[k - 1];
+        CHECK((sched.body_strip[a] < sched.body_strip[b] ||
+               (sched.body_strip[a] == sched.body_strip[b] && sys.pose[a].x.y() <= sys.pose[b].x.y())));
+    }
+    StripSchedule unordered = sched;
+    unordered.strip_order.clear();
+    CHECK(solve(1, unordered) == solve(1, sched));
+    CHECK(solve(2, unordered) == solve(2, sched));
     // the same shear with 1 and 2 threads: the same trajectory, bit for bit
     auto shear = [&](int threads) {
         ShearCellSettings t = s;

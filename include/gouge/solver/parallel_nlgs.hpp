@@ -136,8 +136,11 @@ NlgsResult strip_nlgs_impl(const StripSchedule& sched, int threads, std::span<Bo
     for (int k = 0; k < strips; ++k) strip_start[k + 1] += strip_start[k] + detail::strip_padding;
     {
         std::vector<std::size_t> next(strip_start.begin(), strip_start.end() - 1);
-        for (std::size_t b = 0; b < N; ++b)
+        const bool ordered = sched.strip_order.size() == N;
+        for (std::size_t k = 0; k < N; ++k) {
+            const std::size_t b = ordered ? sched.strip_order[k] : k;
             slot[b] = static_cast<std::uint32_t>(next[static_cast<std::size_t>(sched.body_strip[b])]++);
+        }
     }
     const std::size_t wall_start = strip_start[static_cast<std::size_t>(strips)];
     const std::size_t walls = motion.size() - N;

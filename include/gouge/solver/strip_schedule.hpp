@@ -37,6 +37,11 @@ struct StripSchedule {
     std::array<std::vector<std::vector<std::vector<std::uint32_t>>>, phases> blocks;
     std::vector<std::vector<std::uint32_t>> serial;  ///< [group] -> indices swept after the phases
     std::vector<int> body_strip;                     ///< strip of each particle
+    /// The particles strip by strip, each strip's from the bottom up: the order
+    /// in which the strip NLGS lays out their velocities (parallel_nlgs.hpp),
+    /// so that a strip's rows, which come in the grid's bottom-up order, walk
+    /// its bodies forwards (empty: the particles' own order)
+    std::vector<std::uint32_t> strip_order;
     std::vector<bool> fixed;                         ///< [body] whether a wall is fixed (never written)
 
     [[nodiscard]] bool usable() const { return strips > 0; }
@@ -94,6 +99,13 @@ StripSchedule strip_schedule(int strips, std::span<const Pose> pose, std::span<c
     const double strip_width = box.width / s.strips;
     for (std::size_t b = 0; b < N; ++b)
         s.body_strip[b] = std::min(s.strips - 1, static_cast<int>(box.wrap(pose[b].x.x()) / strip_width));
+    s.strip_order.resize(N);
+    for (std::size_t b = 0; b < N; ++b) s.strip_order[b] = static_cast<std::uint32_t>(b);
+    std::sort(s.strip_order.begin(), s.strip_order.end(), [&](std::uint32_t a, std::uint32_t b) {
+        if (s.body_strip[a] != s.body_strip[b]) return s.body_strip[a] < s.body_strip[b];
+        if (pose[a].x.y() != pose[b].x.y()) return pose[a].x.y() < pose[b].x.y();
+        return a < b;
+    });
     // the free wall of each particle's free-wall contacts (−1: none yet, −2: two of them)
     std::vector<std::int64_t> wall_of(N, -1);
     auto note_walls = [&](const auto& g) {
