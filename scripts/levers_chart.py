@@ -30,6 +30,7 @@ MATERIALS = {"disk0": ("disks, μ_r = 0", "tab:blue"), "disk01": ("disks, μ_r =
              "octagon": ("octagons", "tab:orange"), "square": ("squares", "tab:red")}
 LEVERS = {  # name: (marker, label)
     "default": ("*", "the defaults (Δγ 2e-4, tol 1.666e-4, alert 0.02 d)"),
+    "default_other": ("*", "the defaults, run at ab452ca (hollow)"),
     "step": ("o", "step Δγ"),
     "theta": ("s", "θ"),
     "beta": ("^", "overlap correction β"),
@@ -38,7 +39,7 @@ LEVERS = {  # name: (marker, label)
     "alert": ("X", "larger alert distance (0.04, 0.08 d)"),
     "skip_open": ("v", "--skip-open 64"),
     "nncg": ("h", "--conjugate-gradient (NNCG)"),
-    "relaxation": ("<", "--relaxation 0.8"),
+    "relaxation": ("<", "--relaxation 0.8, tol 2e-4"),
 }
 
 
@@ -89,8 +90,11 @@ def main():
                            f(r, "contact_updates_per_strain"), f(r, "q_over_p"), f(r, "q_over_p_sem"),
                            f(r, "solid_fraction"), f(r, "solid_fraction_sem")))
     for r in read_csv("benchmarks/results/skip_open_pairs.csv"):
-        if r["seed"] == "1" and r["cell"] == "lees-edwards" and r["skip_open"] != "0":
-            points.append((r["material"], "skip_open", f"skip {r['skip_open']}", f(r, "contact_updates_per_strain"),
+        if r["seed"] == "1" and r["cell"] == "lees-edwards":
+            # S = 0: the defaults' run of that commit (for disks with mu_r = 0 the same trajectory as the
+            # alert runs' default), another realisation than the grid's
+            points.append((r["material"], "skip_open" if r["skip_open"] != "0" else "default_other",
+                           f"skip {r['skip_open']} ({r['commit']})", f(r, "contact_updates_per_strain"),
                            f(r, "q_over_p"), f(r, "q_over_p_sem"), f(r, "solid_fraction"),
                            f(r, "solid_fraction_sem")))
     for name, lever in [("nncg_le1000_disk0", "nncg"), ("nncg_le1000_disk01", "nncg"),
@@ -130,9 +134,11 @@ def main():
     for r in rows:
         marker = LEVERS[r["lever"]][0]
         colour = MATERIALS[r["material"]][1]
+        hollow = r["lever"] == "default_other"
         for axis, key in zip(ax, ["q_se_from_reference", "nu_se_from_reference"]):
-            axis.scatter([float(r["updates_per_strain"])], [abs(float(r[key]))], marker=marker, color=colour,
-                         s=90 if r["lever"] == "default" else 40, edgecolors="k", linewidths=0.4)
+            axis.scatter([float(r["updates_per_strain"])], [abs(float(r[key]))], marker=marker,
+                         facecolors="none" if hollow else colour, edgecolors=colour if hollow else "k",
+                         s=90 if r["lever"].startswith("default") else 40, linewidths=1.2 if hollow else 0.4)
     for axis, name in zip(ax, ["q/p", "ν"]):
         axis.set_xscale("log")
         axis.axhline(1.0, color="0.5", ls=":", lw=1)
@@ -140,7 +146,9 @@ def main():
         axis.set_xlabel("cost: contact updates per unit strain")
         axis.set_ylabel(f"|{name} − reference| / combined standard error")
     used = {r["lever"] for r in rows}
-    handles = [plt.Line2D([], [], ls="", marker=m, color="0.6", markeredgecolor="k", markersize=9 if k == "default" else 6)
+    handles = [plt.Line2D([], [], ls="", marker=m, color="0.6", markeredgecolor="k",
+                          markerfacecolor="none" if k == "default_other" else "0.6",
+                          markersize=9 if k.startswith("default") else 6)
                for k, (m, _) in LEVERS.items() if k in used]
     labels = [lab for k, (_, lab) in LEVERS.items() if k in used]
     for lab, colour in MATERIALS.values():
@@ -149,7 +157,7 @@ def main():
     fig.legend(handles, labels, loc="center right", fontsize=7, frameon=False)
     fig.suptitle("Solver levers: 1000 particles, Lees–Edwards, γ = 1.5, seed 1; reference Δγ = 5e-5; "
                  "dotted 1, dashed 2 standard errors", fontsize=9)
-    fig.tight_layout(rect=(0, 0, 0.78, 0.96))
+    fig.tight_layout(rect=(0, 0, 0.75, 0.96))
     os.makedirs(a.out, exist_ok=True)
     fig.savefig(os.path.join(a.out, "levers_cost_accuracy.png"), dpi=110)
     print(f"levers_chart.py: {len(rows)} runs -> {os.path.join(a.out, 'levers_cost_accuracy.png')}, {a.csv}")

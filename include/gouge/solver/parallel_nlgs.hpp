@@ -7,13 +7,16 @@
 // T: --threads 1 and --threads 2 give the same state hash.
 //
 // One iteration, forward: phase 0, then phase 1, then (after a barrier) phase
-// 2 if there are free walls, then (after a barrier) the serial contacts on
+// 2 if a free wall has contacts, then (after a barrier) the serial contacts on
 // thread 0 if there are any, then a barrier; backward sweeps run the phases,
 // their blocks and every list in reverse. Phases 0 and 1 meet by point-to-point
-// flags, not a barrier: a thread's boundary blocks touch only its own strips
-// except the last one, which waits for the one neighbour that owns the other
-// strip (PhaseProgress). The order of every two updates that share a body is
-// the barriers' order, so the bits are the same. A Lees–Edwards cell's
+// flags, not a barrier (PhaseProgress): forward, a thread's boundary blocks
+// touch only its own strips except the last one, which waits for the one
+// neighbour that owns the other strip; backward, its phase-0 blocks need only
+// its own boundary blocks except the last one swept (block `from`), which
+// waits for the neighbour that owns boundary block from − 1. The order of
+// every two updates that share a body is the barriers' order, so the bits are
+// the same. A Lees–Edwards cell's
 // contacts across its sliding boundary (image_contacts.hpp) all load the
 // cell's height, one body: they are swept after the serial list, on thread 0. Thread t of T sweeps the
 // blocks [t B / T, (t + 1) B / T) of a phase of B blocks (a static partition).
@@ -25,6 +28,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdint>
+#include <thread>
 #include <tuple>
 #include <type_traits>
 #include <vector>
@@ -86,7 +90,13 @@ public:
     }
     void wait_for(int t, int iteration) const {
         const auto& flag = flags_[static_cast<std::size_t>(t)].done;
-        while (flag.load(std::memory_order_acquire) <= iteration) pause();
+        // spin briefly, then give the core away: threads may outnumber the free cores (ctest -j)
+        for (int spins = 0; flag.load(std::memory_order_acquire) <= iteration; ++spins) {
+            if (spins < 4096)
+                pause();
+            else
+                std::this_thread::yield();
+        }
     }
 
 private:
@@ -201,6 +211,11 @@ NlgsResult strip_nlgs_impl(const StripSchedule& sched, int threads, std::span<Bo
     }
     const std::size_t image_block = serial_block + 1;  // the image rows' sums
 
+    // phase 2 has a block per body beyond the particles that is not fixed, the Lees–Edwards cell's
+    // height too (whose rows are the image rows): barriers around it only if one of its blocks has rows
+    bool any_wall_rows = false;
+    for (const auto& block : sched.blocks[2])
+        for (const auto& list : block) any_wall_rows = any_wall_rows || !list.empty();
     bool has_serial = image_count > 0;
     for (const auto& list : sched.serial) has_serial = has_serial || !list.empty();
     std::vector<detail::NormSums> sums[2] = {std::vector<detail::NormSums>(image_block + 1),
@@ -277,7 +292,7 @@ NlgsResult strip_nlgs_impl(const StripSchedule& sched, int threads, std::span<Bo
                 sweep_block(first[0] + k, false, clock, out);
             }
         };
-        const bool has_free_walls = sched.block_count(2) > 0;
+        const bool has_free_walls = any_wall_rows;
         for (int it = 0; it < s.max_iterations; ++it) {
             const bool forward = (it % 2) == 0;
             auto& out = sums[it % 2];
@@ -357,12 +372,15 @@ NlgsResult strip_nlgs_impl(const StripSchedule& sched, int threads, std::span<Bo
 /// (at most one per block of the widest phase; 1: on the caller's thread).
 ///
 /// Memory layout (what makes it scale): the bodies' velocities are gathered
-/// into strip order, each strip's block padded apart from the next, and each
+/// into strip order (each strip's from the bottom up: StripSchedule::strip_order),
+/// each strip's block padded apart from the next, and each
 /// block's contacts are copied into rows of their own, so that no two blocks
 /// share a cache line inside a phase; a fixed wall (never written) has a copy
 /// per block of phase 0. The impulses and velocities are scattered back at the
-/// end. The whole solve is one parallel region: per iteration, three barriers
-/// (four with serial contacts) and no system call. The per-block norms are
+/// end. The whole solve is one parallel region: per iteration, one wait on a
+/// neighbour's flag and one barrier, plus one before the free walls' phase if
+/// a free wall has contacts and one before the serial contacts if there are
+/// any; no system call while the threads keep busy. The per-block norms are
 /// double-buffered so that every thread evaluates the stopping test itself
 /// from the same sums.
 template <ContactLaw... L>
