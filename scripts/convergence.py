@@ -278,6 +278,16 @@ def main():
     print(f"wrote {args.out}/convergence.csv, convergence.md, convergence.png, cost_accuracy.png ({len(rows)} runs)")
 
 
+def accuracy_axes(ax):
+    """The two panels of a cost-against-accuracy chart: q/p and nu, log cost, lines at 1 and 2 errors."""
+    for a, name in zip(ax, ["q/p", "ν"]):
+        a.set_xscale("log")
+        a.axhline(1.0, color="0.5", ls=":", lw=1)
+        a.axhline(2.0, color="0.5", ls="--", lw=1)
+        a.set_xlabel("cost: contact updates per unit strain")
+        a.set_ylabel(f"|{name} − reference| / combined standard error")
+
+
 def cost_accuracy_figure(args, rows, materials, candidates):
     """Cost per unit strain against the accuracy measure of docs/accuracy.md: the
     distance of q/p and nu from the reference run, in combined standard errors."""
@@ -303,12 +313,7 @@ def cost_accuracy_figure(args, rows, materials, candidates):
                          (f", β {r['beta']:g}" if r["beta"] != 0.05 else "") +
                          (f", tol {r['tol']:g}" if r["tol"] != DEFAULT["tol"] else ""))
                 a.annotate(label, (x, y), fontsize=6, xytext=(3, 3), textcoords="offset points")
-    for a, name in zip(ax, ["q/p", "ν"]):
-        a.set_xscale("log")
-        a.axhline(1.0, color="0.5", ls=":", lw=1)
-        a.axhline(2.0, color="0.5", ls="--", lw=1)
-        a.set_xlabel("cost: contact updates per unit strain")
-        a.set_ylabel(f"|{name} − reference| / combined standard error")
+    accuracy_axes(ax)
     ax[0].set_title("reference: each material's smallest Δγ at θ 0.5, β 0.05, tol 1.666e-4; dotted 1, dashed 2 s.e.",
                     fontsize=8)
     fig.tight_layout()

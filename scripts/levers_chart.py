@@ -23,9 +23,12 @@ import math
 import os
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from against_reference import material_of  # noqa: E402  (a summary's material, as the grid names it)
+from convergence import DEFAULT, accuracy_axes  # noqa: E402  (the grid's defaults; the charts' panels)
+
 ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 GRID = ["docs/accuracy/convergence.csv", "docs/accuracy/convergence_rolling_polygons.csv"]
-DEFAULT = dict(step=2e-4, theta=0.5, beta=0.05, tol=1.666e-4)
 MATERIALS = {"disk0": ("disks, μ_r = 0", "tab:blue"), "disk01": ("disks, μ_r = 0.1", "tab:green"),
              "octagon": ("octagons", "tab:orange"), "square": ("squares", "tab:red")}
 LEVERS = {  # name: (marker, label)
@@ -49,12 +52,6 @@ def read_csv(path):
             return list(csv.DictReader(f))
     except OSError as e:
         sys.exit(f"levers_chart.py: error: {path}: {e.strerror}")
-
-
-def material_of(summary):
-    if summary["shape"] == "disk":
-        return "disk0" if summary["mu_r"] == 0.0 else ("disk01" if abs(summary["mu_r"] - 0.1) < 1e-12 else None)
-    return {8: "octagon", 4: "square"}.get(summary.get("sides"))
 
 
 def main():
@@ -127,9 +124,7 @@ def main():
         w.writeheader()
         w.writerows(rows)
 
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt  # the Agg backend: convergence.py chose it
     fig, ax = plt.subplots(1, 2, figsize=(12, 4.8), sharex=True)
     for r in rows:
         marker = LEVERS[r["lever"]][0]
@@ -139,12 +134,7 @@ def main():
             axis.scatter([float(r["updates_per_strain"])], [abs(float(r[key]))], marker=marker,
                          facecolors="none" if hollow else colour, edgecolors=colour if hollow else "k",
                          s=90 if r["lever"].startswith("default") else 40, linewidths=1.2 if hollow else 0.4)
-    for axis, name in zip(ax, ["q/p", "ν"]):
-        axis.set_xscale("log")
-        axis.axhline(1.0, color="0.5", ls=":", lw=1)
-        axis.axhline(2.0, color="0.5", ls="--", lw=1)
-        axis.set_xlabel("cost: contact updates per unit strain")
-        axis.set_ylabel(f"|{name} − reference| / combined standard error")
+    accuracy_axes(ax)
     used = {r["lever"] for r in rows}
     handles = [plt.Line2D([], [], ls="", marker=m, color="0.6", markeredgecolor="k",
                           markerfacecolor="none" if k == "default_other" else "0.6",
