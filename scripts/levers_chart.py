@@ -60,15 +60,16 @@ def main():
     ap.add_argument("--csv", default=os.path.join(ROOT, "benchmarks", "results", "levers_cost_accuracy.csv"))
     a = ap.parse_args()
 
-    grid = [r for path in GRID for r in read_csv(path) if r["status"] == "completed"]
-    grid += [r for r in read_csv("docs/accuracy/convergence_step_tol.csv")
-             if r["status"] == "completed" and r["seed"] == "1"]
+    grid = [dict(r, source=path) for path in GRID for r in read_csv(path) if r["status"] == "completed"]
+    grid += [dict(r, source="docs/accuracy/convergence_step_tol.csv")
+             for r in read_csv("docs/accuracy/convergence_step_tol.csv") if r["status"] == "completed" and r["seed"] == "1"]
     f = lambda r, k: float(r[k])
     reference = {}
     for r in grid:
         if all(math.isclose(f(r, k), DEFAULT[k]) for k in ("theta", "beta", "tol")) and math.isclose(f(r, "step"), 5e-5):
             reference[r["material"]] = r
-    points = []  # (material, lever, label, cost, q, q_sem, nu, nu_sem)
+    points = []  # (material, lever, label, cost, q, q_sem, nu, nu_sem, source, commit)
+    MACHINE = {}  # the machine of the sources that record one
     for r in grid:
         varied = [k for k in ("theta", "beta", "tol") if not math.isclose(f(r, k), DEFAULT[k])]
         step_varied = not math.isclose(f(r, "step"), DEFAULT["step"])
@@ -80,12 +81,16 @@ def main():
         label = f"Δγ {f(r, 'step'):g}" + "".join(
             f" {k} {f(r, k):g}" for k in ("theta", "beta", "tol") if k in varied)
         points.append((r["material"], lever, label, f(r, "cost_updates_per_strain"), f(r, "q_over_p"),
-                       f(r, "q_over_p_sem"), f(r, "solid_fraction"), f(r, "solid_fraction_sem")))
+                       f(r, "q_over_p_sem"), f(r, "solid_fraction"), f(r, "solid_fraction_sem"), r["source"],
+                       "see docs/accuracy.md"))
+    for src in ("benchmarks/results/alert_distance.csv", "benchmarks/results/skip_open_pairs.csv"):
+        MACHINE[src] = "; ".join(sorted({r["machine"] for r in read_csv(src)}))
     for r in read_csv("benchmarks/results/alert_distance.csv"):
         if r["seed"] == "1" and r["status"] == "completed" and float(r["alert"]) > 0.02:
             points.append((r["material"], "alert", f"Δγ {float(r['strain_per_step']):g} alert {float(r['alert']):g}",
                            f(r, "contact_updates_per_strain"), f(r, "q_over_p"), f(r, "q_over_p_sem"),
-                           f(r, "solid_fraction"), f(r, "solid_fraction_sem")))
+                           f(r, "solid_fraction"), f(r, "solid_fraction_sem"),
+                           "benchmarks/results/alert_distance.csv", r["commit"]))
     for r in read_csv("benchmarks/results/skip_open_pairs.csv"):
         if r["seed"] == "1" and r["cell"] == "lees-edwards":
             # S = 0: the defaults' run of that commit (for disks with mu_r = 0 the same trajectory as the
@@ -93,7 +98,7 @@ def main():
             points.append((r["material"], "skip_open" if r["skip_open"] != "0" else "default_other",
                            f"skip {r['skip_open']} ({r['commit']})", f(r, "contact_updates_per_strain"),
                            f(r, "q_over_p"), f(r, "q_over_p_sem"), f(r, "solid_fraction"),
-                           f(r, "solid_fraction_sem")))
+                           f(r, "solid_fraction_sem"), "benchmarks/results/skip_open_pairs.csv", r["commit"]))
     for name, lever in [("nncg_le1000_disk0", "nncg"), ("nncg_le1000_disk01", "nncg"),
                         ("relaxation_0.8_le1000_disk0", "relaxation"), ("relaxation_0.8_le1000_disk01", "relaxation"),
                         ("relaxation_0.8_le1000_octagon", "relaxation")]:
@@ -107,10 +112,11 @@ def main():
             sys.exit(f"levers_chart.py: error: {path}: not a 1000-particle Lees-Edwards run of seed 1")
         cost = j["contact_updates_per_second"] * j["step_seconds"] / max(j["strain"], 1e-12)
         points.append((material_of(j), lever, name, cost, j["q_over_p"]["mean"], j["q_over_p"]["sem"],
-                       j["solid_fraction"]["mean"], j["solid_fraction"]["sem"]))
+                       j["solid_fraction"]["mean"], j["solid_fraction"]["sem"],
+                       f"docs/accuracy/{name}.summary.json", "see docs/performance.md"))
 
     rows = []
-    for m, lever, label, cost, q, qs, nu, nus in points:
+    for m, lever, label, cost, q, qs, nu, nus, source, commit in points:
         ref = reference.get(m)
         if ref is None:
             continue
@@ -118,7 +124,8 @@ def main():
         dnu = (nu - f(ref, "solid_fraction")) / math.hypot(nus, f(ref, "solid_fraction_sem"))
         rows.append(dict(material=m, lever=lever, run=label, updates_per_strain=f"{cost:.4g}",
                          q_over_p=f"{q:.4f}", q_over_p_sem=f"{qs:.4f}", q_se_from_reference=f"{dq:+.2f}",
-                         solid_fraction=f"{nu:.4f}", solid_fraction_sem=f"{nus:.4f}", nu_se_from_reference=f"{dnu:+.2f}"))
+                         solid_fraction=f"{nu:.4f}", solid_fraction_sem=f"{nus:.4f}", nu_se_from_reference=f"{dnu:+.2f}",
+                         source=source, commit=commit, machine=MACHINE.get(source, "not recorded")))
     with open(a.csv, "w", newline="") as fh:
         w = csv.DictWriter(fh, fieldnames=list(rows[0].keys()))
         w.writeheader()
