@@ -213,9 +213,9 @@ NlgsResult strip_nlgs_impl(const StripSchedule& sched, int threads, std::span<Bo
 
     // phase 2 has a block per body beyond the particles that is not fixed, the Lees–Edwards cell's
     // height too (whose rows are the image rows): barriers around it only if one of its blocks has rows
-    bool any_wall_rows = false;
+    bool has_free_walls = false;
     for (const auto& block : sched.blocks[2])
-        for (const auto& list : block) any_wall_rows = any_wall_rows || !list.empty();
+        for (const auto& list : block) has_free_walls = has_free_walls || !list.empty();
     bool has_serial = image_count > 0;
     for (const auto& list : sched.serial) has_serial = has_serial || !list.empty();
     std::vector<detail::NormSums> sums[2] = {std::vector<detail::NormSums>(image_block + 1),
@@ -272,8 +272,8 @@ NlgsResult strip_nlgs_impl(const StripSchedule& sched, int threads, std::span<Bo
         // touch only its own phase-0 strips, and its last one waits for the thread that owns the next
         // phase-0 block; backward, its phase-0 blocks but the last (block `from`, swept last) need only its
         // own phase-1 blocks, and that one waits for the owner of phase-1 block from − 1.
-        const std::size_t own_from = detail::block_share(half, t, team).first;
-        const std::size_t own_to = detail::block_share(half, t, team).second;
+        const auto own = detail::block_share(half, t, team);
+        const std::size_t own_from = own.first, own_to = own.second;
         const int next_owner = detail::block_owner(own_to % half, half, team);
         const int previous_owner = detail::block_owner((own_from + half - 1) % half, half, team);
         auto sweep_phase_0_then_1 = [&](int it, std::vector<detail::NormSums>& out) {
@@ -292,7 +292,6 @@ NlgsResult strip_nlgs_impl(const StripSchedule& sched, int threads, std::span<Bo
                 sweep_block(first[0] + k, false, clock, out);
             }
         };
-        const bool has_free_walls = any_wall_rows;
         for (int it = 0; it < s.max_iterations; ++it) {
             const bool forward = (it % 2) == 0;
             auto& out = sums[it % 2];
