@@ -278,6 +278,16 @@ def main():
     print(f"wrote {args.out}/convergence.csv, convergence.md, convergence.png, cost_accuracy.png ({len(rows)} runs)")
 
 
+def varied_settings(r):
+    """The settings of a grid row other than the step that differ from DEFAULT, and its lever:
+    'default', 'step', 'theta', 'beta', 'tol' or 'step+tol' (a smaller step with a looser solve)."""
+    varied = [k for k in ("theta", "beta", "tol") if not math.isclose(float(r[k]), DEFAULT[k])]
+    step_varied = not math.isclose(float(r["step"]), DEFAULT["step"])
+    if varied == ["tol"] and step_varied:
+        return varied, "step+tol"
+    return varied, varied[0] if varied else ("step" if step_varied else "default")
+
+
 def accuracy_axes(ax):
     """The two panels of a cost-against-accuracy chart: q/p and nu, log cost, lines at 1 and 2 errors."""
     for a, name in zip(ax, ["q/p", "ν"]):
@@ -299,10 +309,7 @@ def cost_accuracy_figure(args, rows, materials, candidates):
             continue
         ref = reference(candidates, m)[0]  # exists: the rows above were measured against it
         for r in mine:
-            varied = [k for k in ("theta", "beta", "tol") if r[k] != DEFAULT[k]]
-            kind = varied[0] if varied else ("step" if r["step"] != DEFAULT["step"] else "default")
-            if varied == ["tol"] and r["step"] != DEFAULT["step"]:
-                kind = "step+tol"
+            kind = varied_settings(r)[1]
             x = r["cost_updates_per_strain"]
             for a, key in zip(ax, ["q_over_p", "solid_fraction"]):
                 se = math.hypot(r[key + "_sem"], ref[key + "_sem"])

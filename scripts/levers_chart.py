@@ -25,7 +25,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from against_reference import material_of  # noqa: E402  (a summary's material, as the grid names it)
-from convergence import DEFAULT, accuracy_axes  # noqa: E402  (the grid's defaults; the charts' panels)
+from convergence import DEFAULT, accuracy_axes, varied_settings  # noqa: E402  (the grid's defaults, levers and panels)
 
 ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 GRID = ["docs/accuracy/convergence.csv", "docs/accuracy/convergence_rolling_polygons.csv"]
@@ -69,13 +69,8 @@ def main():
         if all(math.isclose(f(r, k), DEFAULT[k]) for k in ("theta", "beta", "tol")) and math.isclose(f(r, "step"), 5e-5):
             reference[r["material"]] = r
     points = []  # (material, lever, label, cost, q, q_sem, nu, nu_sem, source, commit)
-    MACHINE = {}  # the machine of the sources that record one
     for r in grid:
-        varied = [k for k in ("theta", "beta", "tol") if not math.isclose(f(r, k), DEFAULT[k])]
-        step_varied = not math.isclose(f(r, "step"), DEFAULT["step"])
-        lever = varied[0] if varied else ("step" if step_varied else "default")
-        if varied == ["tol"] and step_varied:
-            lever = "step+tol"
+        varied, lever = varied_settings(r)
         if r is reference.get(r["material"]):
             continue  # the reference itself: distance 0 by definition
         label = f"Δγ {f(r, 'step'):g}" + "".join(
@@ -83,15 +78,19 @@ def main():
         points.append((r["material"], lever, label, f(r, "cost_updates_per_strain"), f(r, "q_over_p"),
                        f(r, "q_over_p_sem"), f(r, "solid_fraction"), f(r, "solid_fraction_sem"), r["source"],
                        "see docs/accuracy.md"))
-    for src in ("benchmarks/results/alert_distance.csv", "benchmarks/results/skip_open_pairs.csv"):
-        MACHINE[src] = "; ".join(sorted({r["machine"] for r in read_csv(src)}))
-    for r in read_csv("benchmarks/results/alert_distance.csv"):
+    alert = read_csv("benchmarks/results/alert_distance.csv")
+    skipping = read_csv("benchmarks/results/skip_open_pairs.csv")
+    # the machine of the sources that record one
+    MACHINE = {src: "; ".join(sorted({r["machine"] for r in rows}))
+               for src, rows in (("benchmarks/results/alert_distance.csv", alert),
+                                 ("benchmarks/results/skip_open_pairs.csv", skipping))}
+    for r in alert:
         if r["seed"] == "1" and r["status"] == "completed" and float(r["alert"]) > 0.02:
             points.append((r["material"], "alert", f"Δγ {float(r['strain_per_step']):g} alert {float(r['alert']):g}",
                            f(r, "contact_updates_per_strain"), f(r, "q_over_p"), f(r, "q_over_p_sem"),
                            f(r, "solid_fraction"), f(r, "solid_fraction_sem"),
                            "benchmarks/results/alert_distance.csv", r["commit"]))
-    for r in read_csv("benchmarks/results/skip_open_pairs.csv"):
+    for r in skipping:
         if r["seed"] == "1" and r["cell"] == "lees-edwards":
             # S = 0: the defaults' run of that commit (for disks with mu_r = 0 the same trajectory as the
             # alert runs' default), another realisation than the grid's
