@@ -80,6 +80,10 @@ inline void declare_options(CLI::App& app, Options& o) {
     number(app, "dt", c.dt, "time step (0: from --strain-per-step)", 0.0, 1e6);
     number(app, "theta", c.theta, "theta of the Moreau-Jean scheme", 0.5, 1.0);
     number(app, "alert", c.alert, "alert distance / d", 0.0, 1.0);
+    number(app, "alert-sweep", c.alert_sweep,
+           "k: each pair's alert grows by k h times a bound on the relative speed of its points, so that contacts "
+           "that can close within the step are found (0: the fixed --alert; docs/method.md)",
+           0.0, 100.0);
     number(app, "tol", c.tolerance, "NLGS tolerance (quad norm)", 1e-14, 1.0);
     number(app, "max-iter", c.max_iterations, "NLGS iteration cap", 1, 100000000);
     app.add_flag("--conjugate-gradient", c.conjugate_gradient,

@@ -199,6 +199,8 @@ nlohmann::json summary_json(RunRecord& r, const Cell& cell) {
     j["relaxation"] = s.relaxation;
     j["skip_open"] = s.skip_open;
     j["check_every"] = s.check_every;
+    j["alert"] = s.alert;
+    j["alert_sweep"] = s.alert_sweep;
     j["max_strips"] = s.max_strips;
     j["wall_mass"] = cell.wall_mass();
     j["seed"] = s.seed;

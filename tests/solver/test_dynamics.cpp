@@ -373,3 +373,68 @@ TEST_CASE("Relaxed local update: R_old + omega (R_GS - R_old) projected on the c
     bad.nlgs.relaxation = 0.0;
     CHECK_THROWS_WITH(bad.validate(), Catch::Contains("relaxation"));
 }
+
+TEST_CASE("The swept alert finds the contacts that close within a step", "[solver][alert]") {
+    // Two disks approaching at 2 with a gap of 0.25 and h = 0.1: at the predicted
+    // configuration (θ = 0.5) the gap is 0.15, beyond the fixed alert 0.05, and the
+    // step closes it to 0.05; the next step finds them overlapping by 0.05. With
+    // k = 1 the pair's alert is 0.05 + 0.1 × 2 = 0.25: the contact is in the first
+    // step's problem, u_n ≥ −g/h = −1.5, and the perfectly inelastic impact ends
+    // with the gap open and the momentum kept.
+    auto disks = [] {
+        System<Disk> sys;
+        sys.box = PeriodicBox{20.0};
+        sys.add_particle(Disk{0.5}, Pose{{5.0, 1.0}, 0.0}, 1.0, {1.0, 0.0});
+        sys.add_particle(Disk{0.5}, Pose{{6.25, 1.0}, 0.0}, 1.0, {-1.0, 0.0});
+        return sys;
+    };
+    auto smallest_gap = [&disks](double k) {
+        auto sys = disks();
+        StepSettings st = tight(0.1);
+        st.alert_sweep = k;
+        MoreauJean<Disk, Coulomb, RoughWall> stepper(Coulomb(0.4), RoughWall{}, st);
+        double gap = 1.0;
+        for (int s = 0; s < 6; ++s) {
+            stepper.step(sys);
+            gap = std::min(gap, (sys.pose[1].x - sys.pose[0].x).norm() - 1.0);
+            REQUIRE(sys.motion[0].vx + sys.motion[1].vx == Approx(0.0).margin(1e-12));
+        }
+        return gap;
+    };
+    CHECK(smallest_gap(0.0) == Approx(-0.05).margin(1e-9));  // the fixed alert: an overlap of 0.05
+    CHECK(smallest_gap(1.0) > -1e-12);                        // swept: none
+    CHECK(smallest_gap(1.0) < 0.1);                           // and they did meet
+
+    // A square spinning at 10 rad/s just above a floor (gap 0.108 under its
+    // lower side, its corners at R = 0.5): near the floor a corner descends
+    // about 0.02 a step, four times the fixed alert, so the fixed alert finds
+    // it already in the floor (by 0.0106 from this start; 0 to 0.015 as the
+    // start varies); the swept one (ω R enters the bound) keeps it out, within
+    // the step's second-order term R (ω h)² / 2 = 2.5e-3.
+    auto deepest_corner = [](double k) {
+        System<RegularPolygon<4>> sys;
+        sys.box = PeriodicBox{20.0};
+        const double R = 0.5, half_side = R / std::sqrt(2.0);
+        sys.add_particle(RegularPolygon<4>{R}, Pose{{5.0, half_side + 0.108}, std::numbers::pi / 4}, 1.0, {0.0, 0.0}, 10.0);
+        sys.add_wall(HorizontalWall{0.0, 1.0, 0.0});
+        StepSettings st = tight(0.01);
+        st.alert = 0.005;
+        st.alert_sweep = k;
+        MoreauJean<RegularPolygon<4>, Coulomb, RoughWall> stepper(Coulomb(0.4), RoughWall{}, st);
+        double depth = 0.0;
+        std::size_t touching = 0;
+        for (int s = 0; s < 100; ++s) {
+            touching += stepper.step(sys).active_contacts;
+            for (int v = 0; v < 4; ++v)
+                depth = std::max(depth, -(sys.pose[0].x.y() + R * std::sin(sys.pose[0].theta + v * std::numbers::pi / 2)));
+        }
+        return std::pair{depth, touching};
+    };
+    const auto [fixed, fixed_touching] = deepest_corner(0.0);
+    const auto [swept, swept_touching] = deepest_corner(1.0);
+    INFO("deepest corner: fixed alert " << fixed << ", swept " << swept);
+    CHECK(fixed > 0.005);         // the corner passed through the floor between two detections,
+    CHECK(fixed_touching == 0u);  // unresisted: it was rising again when found
+    CHECK(swept < 2.5e-3);
+    CHECK(swept_touching > 0u);  // the floor stopped it
+}

@@ -145,13 +145,24 @@ private:
         predicted_.resize(n);
         centre_.resize(n);
         bound_.resize(n);
+        spin_.resize(n);
+        double fastest = 0.0, fastest_spin = 0.0;
         for (std::size_t i = 0; i < n; ++i) {
             const BodyMotion& m = sys.motion[i];
             predicted_[i].x = sys.pose[i].x + (1.0 - th) * h * Vec2(m.vx, m.vy);
             predicted_[i].theta = sys.pose[i].theta + (1.0 - th) * h * m.w;
             centre_[i] = predicted_[i].x;
             bound_[i] = sys.shape[i].bounding_radius();
+            spin_[i] = std::abs(m.w) * bound_[i];
+            fastest = std::max(fastest, std::hypot(m.vx, m.vy));
+            fastest_spin = std::max(fastest_spin, spin_[i]);
         }
+        // The broad phase's alert covers every pair's swept alert (pair_alert):
+        // |v_i − v_j| ≤ 2 max|v|, plus the images' own velocity.
+        const LeesEdwards* le = lees_edwards(sys);
+        double image_speed = 0.0;
+        if (le) image_speed = std::hypot(sys.motion[le->body].vx, sys.motion[le->body].vy);
+        broad_alert_ = settings_.alert + settings_.alert_sweep * h * (2.0 * (fastest + fastest_spin) + image_speed);
         if (!warm_start_loaded_) {
             pairs_.impulses_by_key(previous_pairs_);
             walls_.impulses_by_key(previous_walls_);
@@ -160,23 +171,26 @@ private:
         pairs_.clear();
         walls_.clear();
         images_.clear();
-        const LeesEdwards* le = lees_edwards(sys);
         if (le) add_images_above(sys, *le, n);
-        grid_.build(centre_, bound_, sys.box, settings_.alert);
+        grid_.build(centre_, bound_, sys.box, broad_alert_);
         grid_.for_each_pair([&](std::uint32_t i, std::uint32_t j, const Vec2& d) {
             if (j < n) {
-                add_pair_manifold(pairs_, sys, i, j, d);
+                add_pair_manifold(pairs_, sys, i, j, d, Vec2::Zero());
             } else if (i < n) {  // j is an image above the cell: a contact across the sliding boundary
-                add_pair_manifold(images_, sys, i, image_of_[j - n], d);
+                const BodyMotion& hm = sys.motion[le->body];
+                add_pair_manifold(images_, sys, i, image_of_[j - n], d, Vec2(hm.vx, hm.vy));
             }
         });
         for (std::size_t k = 0; k < sys.wall.size(); ++k) {
             HorizontalWall w = sys.wall[k];
             const std::uint32_t body = sys.wall_body(k);
-            w.y += (1.0 - th) * h * sys.motion[body].vy;
+            const BodyMotion& wm = sys.motion[body];
+            w.y += (1.0 - th) * h * wm.vy;
             for (std::uint32_t i = 0; i < n; ++i) {
                 ContactManifold m;
-                collide(sys.shape[i], predicted_[i], w, settings_.alert, m);
+                const BodyMotion& pm = sys.motion[i];
+                const double alert = pair_alert(std::hypot(pm.vx - wm.vx, pm.vy - wm.vy) + spin_[i]);
+                collide(sys.shape[i], predicted_[i], w, alert, m);
                 if (m.count == 0) continue;
                 m.set_bodies(i, body);
                 walls_.manifolds.push_back(m);
@@ -248,7 +262,7 @@ private:
         }
         double reach = 0.0;
         for (double b : bound_) reach = std::max(reach, b);
-        const int strips = settings_.strips ? strip_count(sys.box.width, 2.0 * reach + settings_.alert, settings_.max_strips) : 0;
+        const int strips = settings_.strips ? strip_count(sys.box.width, 2.0 * reach + broad_alert_, settings_.max_strips) : 0;
         const StripSchedule sched = strip_schedule(strips, std::span<const Pose>(predicted_),
                                                    std::span<const BodyMotion>(sys.motion), sys.box, pairs_, walls_);
         if (le) {
@@ -316,7 +330,7 @@ private:
             reach = std::max(reach, bound_[i]);
             beyond_top = std::max(beyond_top, predicted_[i].x.y() - offset.y());  // predicted above the top
         }
-        reach = 2.0 * reach + settings_.alert;
+        reach = 2.0 * reach + broad_alert_;
         require(offset.y() > 2.0 * reach, "step: a Lees–Edwards cell must be higher than twice the contact reach");
         const double band = reach + beyond_top;  // every partner of a particle near (or past) the top
         image_of_.clear();
@@ -327,13 +341,28 @@ private:
                 image_of_.push_back(i);
             }
     }
+    // The alert distance of a pair whose points approach at most at `speed`:
+    // the fixed alert plus k h speed (k = alert_sweep), the most their gap can
+    // close in the rest of the step at that speed (for k ≥ θ) — the bound of
+    // conservative advancement (Mirtich, "Impulse-based dynamic simulation of
+    // rigid body systems", PhD thesis, UC Berkeley 1996; docs/method.md).
+    double pair_alert(double speed) const {
+        return settings_.alert + settings_.alert_sweep * settings_.dt * speed;
+    }
     // The manifold of particles i and j (d = x_i − x_j, minimum image in x, or
-    // j's image above a Lees–Edwards cell), appended to group g if they touch.
+    // j's image above a Lees–Edwards cell, which moves at j's velocity plus
+    // `image_velocity`), appended to group g if they touch.
     void add_pair_manifold(ContactGroup<PairLaw>& g, const System<S>& sys, std::uint32_t i, std::uint32_t j,
-                           const Vec2& d) {
+                           const Vec2& d, const Vec2& image_velocity) {
         ContactManifold m;
         const Pose image_j{predicted_[i].x - d, predicted_[j].theta};
-        collide(sys.shape[i], predicted_[i], sys.shape[j], image_j, settings_.alert, m);
+        const BodyMotion& a = sys.motion[i];
+        const BodyMotion& b = sys.motion[j];
+        const double alert = settings_.alert_sweep > 0.0
+                                 ? pair_alert(std::hypot(a.vx - b.vx - image_velocity.x(), a.vy - b.vy - image_velocity.y()) +
+                                              spin_[i] + spin_[j])
+                                 : settings_.alert;
+        collide(sys.shape[i], predicted_[i], sys.shape[j], image_j, alert, m);
         if (m.count == 0) return;
         m.set_bodies(i, j);
         g.manifolds.push_back(m);
@@ -407,6 +436,8 @@ private:
     std::vector<Pose> predicted_;
     std::vector<Vec2> centre_;
     std::vector<double> bound_;
+    std::vector<double> spin_;  // |ω| times the bounding radius: the fastest a point turns about its centre
+    double broad_alert_ = 0.0;  // the alert of the broad phase, at least every pair's
     ContactGroup<PairLaw> pairs_;
     ContactGroup<WallLaw> walls_;
     ContactGroup<PairLaw> images_;         // across a Lees–Edwards boundary (body j through its image above)

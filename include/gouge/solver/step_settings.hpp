@@ -32,6 +32,8 @@ struct StepSettings {
     double dt = 1e-3;                  ///< time step h
     double theta = 0.5;                ///< θ ∈ [0.5, 1]
     double alert = 0.01;               ///< alert distance of the detection
+    double alert_sweep = 0.0;          ///< k: a pair's alert grows by k h times a bound on its points' relative
+                                       ///< speed at the step's start (moreau_jean.hpp, docs/method.md); 0: fixed
     double overlap_correction = default_overlap_correction;  ///< β of the gap term β g/h of overlaps
     bool compute_error = true;         ///< natural-map error every step
     NlgsSettings nlgs;                 ///< tolerance and cap
@@ -45,6 +47,7 @@ struct StepSettings {
         require(dt > 0.0 && std::isfinite(dt), "step: the time step must be positive");
         require(theta >= 0.5 && theta <= 1.0, "step: theta must lie in [0.5, 1]");
         require(alert >= 0.0 && std::isfinite(alert), "step: the alert distance must be >= 0");
+        require(alert_sweep >= 0.0 && alert_sweep <= 100.0, "step: the alert sweep must lie in [0, 100]");
         require(overlap_correction >= 0.0 && overlap_correction <= 1.0, "step: the overlap correction must lie in [0, 1]");
         require(nlgs.tolerance > 0.0, "step: the solver tolerance must be positive");
         require(nlgs.max_iterations >= 1, "step: the iteration cap must be at least 1");
