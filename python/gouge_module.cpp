@@ -347,6 +347,7 @@ PYBIND11_MODULE(gouge, m) {
         .def_readwrite("overlap_correction", &gouge::ShearCellSettings::overlap_correction)
         .def_readwrite("alert", &gouge::ShearCellSettings::alert)
         .def_readwrite("alert_sweep", &gouge::ShearCellSettings::alert_sweep)
+        .def_readwrite("redetect", &gouge::ShearCellSettings::redetect)
         .def_readwrite("tolerance", &gouge::ShearCellSettings::tolerance)
         .def_readwrite("max_iterations", &gouge::ShearCellSettings::max_iterations)
         .def_readwrite("conjugate_gradient", &gouge::ShearCellSettings::conjugate_gradient)

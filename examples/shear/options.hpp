@@ -84,6 +84,10 @@ inline void declare_options(CLI::App& app, Options& o) {
            "k: each pair's alert grows by k h times a bound on the relative speed of its points, so that contacts "
            "that can close within the step are found (0: the fixed --alert; docs/method.md)",
            0.0, 100.0);
+    number(app, "redetect", c.redetect,
+           "after the solve, detect again with the swept alert of the solved velocities and solve again if that "
+           "adds contacts, at most this many times a step (needs --alert-sweep > 0; docs/method.md)",
+           0, 16);
     number(app, "tol", c.tolerance, "NLGS tolerance (quad norm)", 1e-14, 1.0);
     number(app, "max-iter", c.max_iterations, "NLGS iteration cap", 1, 100000000);
     app.add_flag("--conjugate-gradient", c.conjugate_gradient,

@@ -201,6 +201,7 @@ nlohmann::json summary_json(RunRecord& r, const Cell& cell) {
     j["check_every"] = s.check_every;
     j["alert"] = s.alert;
     j["alert_sweep"] = s.alert_sweep;
+    j["redetect"] = s.redetect;
     j["max_strips"] = s.max_strips;
     j["wall_mass"] = cell.wall_mass();
     j["seed"] = s.seed;

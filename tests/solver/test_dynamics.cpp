@@ -438,3 +438,41 @@ TEST_CASE("The swept alert finds the contacts that close within a step", "[solve
     CHECK(swept < 2.5e-3);
     CHECK(swept_touching > 0u);  // the floor stopped it
 }
+
+TEST_CASE("Redetection adds the contacts that the solved velocities close", "[solver][alert]") {
+    // Disk A at 2 touches B at rest, B is 0.03 from C at rest (alert 0.02, h = 0.1,
+    // θ = 0.5). B and C start at rest, so their swept alert is the fixed one and
+    // B–C is not in the problem; the impact sends B on at 1, which closes their
+    // gap by θ h × 1 = 0.05: an overlap of 0.02. Detected again at B's solved
+    // velocity, B–C (alert 0.02 + 0.1 × 1) joins and the step is solved again:
+    // A and B at (2 − 0.3)/3 + 0.3 = 0.7667, C at 0.4667, B–C closing at
+    // g/h = 0.3 and left 0.015 apart.
+    auto run = [](int redetect) {
+        System<Disk> sys;
+        sys.box = PeriodicBox{20.0};
+        sys.add_particle(Disk{0.5}, Pose{{5.0, 1.0}, 0.0}, 1.0, {2.0, 0.0});
+        sys.add_particle(Disk{0.5}, Pose{{6.0, 1.0}, 0.0});
+        sys.add_particle(Disk{0.5}, Pose{{7.03, 1.0}, 0.0});
+        StepSettings st = tight(0.1);
+        st.alert = 0.02;
+        st.alert_sweep = 1.0;
+        st.redetect = redetect;
+        MoreauJean<Disk, Coulomb, RoughWall> stepper(Coulomb(0.4), RoughWall{}, st);
+        const StepReport rep = stepper.step(sys);
+        return std::tuple{(sys.pose[2].x - sys.pose[1].x).norm() - 1.0, sys, rep};
+    };
+    const auto [gap0, sys0, rep0] = run(0);
+    CHECK(gap0 == Approx(-0.02).margin(1e-9));
+    CHECK(rep0.redetections == 0);
+    const auto [gap1, sys1, rep1] = run(1);
+    CHECK(rep1.redetections == 1);
+    CHECK(gap1 == Approx(0.015).margin(1e-9));
+    CHECK(sys1.motion[0].vx == Approx(2.3 / 3.0).margin(1e-9));
+    CHECK(sys1.motion[1].vx == Approx(2.3 / 3.0).margin(1e-9));
+    CHECK(sys1.motion[2].vx == Approx(1.4 / 3.0).margin(1e-9));
+    CHECK(rep1.pair_contacts == 2u);
+
+    StepSettings bad = tight(0.1);
+    bad.redetect = 1;  // without a swept alert there is nothing to redetect with
+    CHECK_THROWS_WITH(bad.validate(), Catch::Contains("redetect needs a swept alert"));
+}

@@ -58,6 +58,7 @@ struct ShearCellSettings {
                                        ///< pushed apart in one step; 0 lets them drift, 10-25 % of d for triangles and squares at γ = 2)
     double alert = 0.02;             ///< alert distance / d
     double alert_sweep = 0.0;        ///< k of the shear's swept alert (StepSettings::alert_sweep; the compaction: 0)
+    int redetect = 0;                ///< the shear's redetections a step (StepSettings::redetect; the compaction: 0)
     double tolerance = NlgsSettings{}.tolerance;  ///< NLGS tolerance (quad norm)
     int max_iterations = 2000;       ///< NLGS iteration cap
     bool conjugate_gradient = false;  ///< NNCG-accelerated NLGS (solver/nlgs.hpp; serial, contact order)
@@ -169,6 +170,7 @@ public:
         st.nlgs.skip_open = 0;     // and whatever its skipping
         st.nlgs.check_every = 1;   // or its convergence test
         st.alert_sweep = 0.0;      // or its swept alert
+        st.redetect = 0;
         MoreauJean<S, Coulomb, RoughWall> stepper(Coulomb(0.0), RoughWall{}, st);
         const double v_cap = 0.25 * st.alert / st.dt;
         double window_sum = 0.0, previous_mean = -1.0;
@@ -332,6 +334,7 @@ private:
         st.max_strips = s_.max_strips;
         st.alert = s_.alert;
         st.alert_sweep = s_.alert_sweep;
+        st.redetect = s_.redetect;
         st.nlgs.tolerance = s_.tolerance;
         st.nlgs.max_iterations = s_.max_iterations;
         st.nlgs.conjugate_gradient = s_.conjugate_gradient;

@@ -31,6 +31,7 @@
 // subtracted or added (Lees & Edwards 1972).
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -74,6 +75,14 @@ public:
         warm_start(sys, rep);
         rep.seconds.warm_start = clock.lap();
         solve(sys, rep);
+        for (int pass = 0; pass < settings_.redetect && redetect(sys, rep); ++pass) {
+            const NlgsResult first = rep.solve;
+            solve(sys, rep);
+            rep.solve.iterations += first.iterations;
+            rep.solve.updates += first.updates;
+            rep.solve.skipped += first.skipped;
+            ++rep.redetections;
+        }
         rep.seconds.solve = clock.lap();
         measure_error(sys, rep);
         rep.seconds.error = clock.lap();
@@ -145,57 +154,104 @@ private:
         predicted_.resize(n);
         centre_.resize(n);
         bound_.resize(n);
-        spin_.resize(n);
-        double fastest = 0.0, fastest_spin = 0.0;
         for (std::size_t i = 0; i < n; ++i) {
             const BodyMotion& m = sys.motion[i];
             predicted_[i].x = sys.pose[i].x + (1.0 - th) * h * Vec2(m.vx, m.vy);
             predicted_[i].theta = sys.pose[i].theta + (1.0 - th) * h * m.w;
             centre_[i] = predicted_[i].x;
             bound_[i] = sys.shape[i].bounding_radius();
-            spin_[i] = std::abs(m.w) * bound_[i];
-            fastest = std::max(fastest, std::hypot(m.vx, m.vy));
-            fastest_spin = std::max(fastest_spin, spin_[i]);
         }
-        // The broad phase's alert covers every pair's swept alert (pair_alert):
-        // |v_i − v_j| ≤ 2 max|v|, plus the images' own velocity.
-        const LeesEdwards* le = lees_edwards(sys);
-        double image_speed = 0.0;
-        if (le) image_speed = std::hypot(sys.motion[le->body].vx, sys.motion[le->body].vy);
-        broad_alert_ = settings_.alert + settings_.alert_sweep * h * (2.0 * (fastest + fastest_spin) + image_speed);
         if (!warm_start_loaded_) {
             pairs_.impulses_by_key(previous_pairs_);
             walls_.impulses_by_key(previous_walls_);
         }
         warm_start_loaded_ = false;
-        pairs_.clear();
-        walls_.clear();
-        images_.clear();
-        if (le) add_images_above(sys, *le, n);
+        find_contacts(sys, pairs_, walls_, images_);
+    }
+
+    // The manifolds at x_m of every pair within its alert (pair_alert) of the
+    // other, into the three groups (cleared first). The pair's speed is the
+    // larger of its bounds at the step's start (old_) and at sys.motion: the
+    // same velocities in detect(), the solved ones in redetect().
+    void find_contacts(const System<S>& sys, ContactGroup<PairLaw>& pairs, ContactGroup<WallLaw>& walls,
+                       ContactGroup<PairLaw>& images) {
+        const double h = settings_.dt, th = settings_.theta;
+        const std::size_t n = sys.particle_count();
+        const bool swept = settings_.alert_sweep > 0.0;
+        centre_.resize(n);
+        bound_.resize(n);
+        // The broad phase's alert covers every pair's: |v_i − v_j| ≤ 2 max|v|, plus the images' own velocity.
+        double fastest = 0.0, image = 0.0;
+        const LeesEdwards* le = lees_edwards(sys);
+        const std::vector<BodyMotion>* const velocities[] = {&old_, &sys.motion};
+        if (swept)
+            for (const std::vector<BodyMotion>* v : velocities) {
+                for (std::size_t i = 0; i < n; ++i)
+                    fastest = std::max(fastest, std::hypot((*v)[i].vx, (*v)[i].vy) + std::abs((*v)[i].w) * bound_[i]);
+                for (std::size_t k = 0; k < sys.wall.size(); ++k)
+                    fastest = std::max(fastest, std::hypot((*v)[sys.wall_body(k)].vx, (*v)[sys.wall_body(k)].vy));
+                if (le) image = std::max(image, std::hypot((*v)[le->body].vx, (*v)[le->body].vy));
+            }
+        broad_alert_ = pair_alert(2.0 * fastest + image);
+        pairs.clear();
+        walls.clear();
+        images.clear();
+        if (le) add_images_above(*le, n);
         grid_.build(centre_, bound_, sys.box, broad_alert_);
         grid_.for_each_pair([&](std::uint32_t i, std::uint32_t j, const Vec2& d) {
             if (j < n) {
-                add_pair_manifold(pairs_, sys, i, j, d, Vec2::Zero());
+                add_pair_manifold(pairs, sys, i, j, d, std::numeric_limits<std::uint32_t>::max());
             } else if (i < n) {  // j is an image above the cell: a contact across the sliding boundary
-                const BodyMotion& hm = sys.motion[le->body];
-                add_pair_manifold(images_, sys, i, image_of_[j - n], d, Vec2(hm.vx, hm.vy));
+                add_pair_manifold(images, sys, i, image_of_[j - n], d, le->body);
             }
         });
         for (std::size_t k = 0; k < sys.wall.size(); ++k) {
             HorizontalWall w = sys.wall[k];
             const std::uint32_t body = sys.wall_body(k);
-            const BodyMotion& wm = sys.motion[body];
-            w.y += (1.0 - th) * h * wm.vy;
+            w.y += (1.0 - th) * h * old_[body].vy;
             for (std::uint32_t i = 0; i < n; ++i) {
                 ContactManifold m;
-                const BodyMotion& pm = sys.motion[i];
-                const double alert = pair_alert(std::hypot(pm.vx - wm.vx, pm.vy - wm.vy) + spin_[i]);
+                const double alert = swept ? pair_alert(std::max(wall_speed(old_, i, body), wall_speed(sys.motion, i, body)))
+                                           : settings_.alert;
                 collide(sys.shape[i], predicted_[i], w, alert, m);
                 if (m.count == 0) continue;
                 m.set_bodies(i, body);
-                walls_.manifolds.push_back(m);
+                walls.manifolds.push_back(m);
             }
         }
+    }
+
+    // After the solve: the contacts that the solved velocities' swept alert
+    // adds (a pair whose speed grew in the step: a grain tipping over a corner,
+    // a chain giving way), at the same x_m. When there are any, the rows are
+    // built anew with every impulse kept by its contact's key (the new ones
+    // at zero; the velocities already hold the kept ones) and the step is
+    // solved again from there. Returns whether it added contacts.
+    bool redetect(System<S>& sys, StepReport& rep) {
+        find_contacts(sys, more_pairs_, more_walls_, more_images_);
+        auto points = [](const auto& g) {
+            std::size_t c = 0;
+            for (const auto& m : g.manifolds) c += static_cast<std::size_t>(m.count);
+            return c;
+        };
+        // the alerts only grew, at the same configuration: the old points are among the new
+        if (points(more_pairs_) + points(more_walls_) + points(more_images_) ==
+            points(pairs_) + points(walls_) + points(images_))
+            return false;
+        typename ContactGroup<PairLaw>::Impulses kept_pairs, kept_images;
+        typename ContactGroup<WallLaw>::Impulses kept_walls;
+        pairs_.impulses_by_key(kept_pairs);
+        walls_.impulses_by_key(kept_walls);
+        images_.impulses_by_key(kept_images);
+        std::swap(pairs_.manifolds, more_pairs_.manifolds);
+        std::swap(walls_.manifolds, more_walls_.manifolds);
+        std::swap(images_.manifolds, more_images_.manifolds);
+        rep.side_side_pairs = 0;
+        build_rows(sys, rep);
+        pairs_.warm_start_from(kept_pairs);
+        walls_.warm_start_from(kept_walls);
+        images_.warm_start_from(kept_images);
+        return true;
     }
 
     // Stage 2: a contact row per manifold point (W block, gap term β g/h or
@@ -321,9 +377,9 @@ private:
 
     // Images above the cell's top of the particles within reach of its bottom,
     // at the predicted configuration: appended to the detection's centres.
-    void add_images_above(const System<S>& sys, const LeesEdwards& le, std::size_t n) {
+    void add_images_above(const LeesEdwards& le, std::size_t n) {
         const double h = settings_.dt, th = settings_.theta;
-        const BodyMotion& m = sys.motion[le.body];
+        const BodyMotion& m = old_[le.body];  // the step's start (detect() and redetect() alike)
         const Vec2 offset{le.shift + (1.0 - th) * h * m.vx, le.height + (1.0 - th) * h * m.vy};
         double reach = 0.0, beyond_top = 0.0;
         for (std::size_t i = 0; i < n; ++i) {
@@ -343,25 +399,38 @@ private:
     }
     // The alert distance of a pair whose points approach at most at `speed`:
     // the fixed alert plus k h speed (k = alert_sweep), the most their gap can
-    // close in the rest of the step at that speed (for k ≥ θ) — the bound of
+    // close in the rest of the step at that speed (for k ≥ θ): the bound of
     // conservative advancement (Mirtich, "Impulse-based dynamic simulation of
     // rigid body systems", PhD thesis, UC Berkeley 1996; docs/method.md).
     double pair_alert(double speed) const {
         return settings_.alert + settings_.alert_sweep * settings_.dt * speed;
     }
+    // The fastest any point of particle i approaches any point of body j under
+    // velocities v: |v_i − v_j| + |ω_i| ρ_i + |ω_j| ρ_j; `image` names the body
+    // whose velocity j's image adds (a Lees–Edwards height), or none (max()).
+    double pair_speed(const std::vector<BodyMotion>& v, std::uint32_t i, std::uint32_t j, std::uint32_t image) const {
+        double vx = v[i].vx - v[j].vx, vy = v[i].vy - v[j].vy;
+        if (image != std::numeric_limits<std::uint32_t>::max()) {
+            vx -= v[image].vx;
+            vy -= v[image].vy;
+        }
+        return std::hypot(vx, vy) + std::abs(v[i].w) * bound_[i] + std::abs(v[j].w) * bound_[j];
+    }
+    // The same for particle i and a wall body (which never turns).
+    double wall_speed(const std::vector<BodyMotion>& v, std::uint32_t i, std::uint32_t wall) const {
+        return std::hypot(v[i].vx - v[wall].vx, v[i].vy - v[wall].vy) + std::abs(v[i].w) * bound_[i];
+    }
     // The manifold of particles i and j (d = x_i − x_j, minimum image in x, or
-    // j's image above a Lees–Edwards cell, which moves at j's velocity plus
-    // `image_velocity`), appended to group g if they touch.
+    // j's image above a Lees–Edwards cell, which also moves with body `image`),
+    // appended to group g if they touch.
     void add_pair_manifold(ContactGroup<PairLaw>& g, const System<S>& sys, std::uint32_t i, std::uint32_t j,
-                           const Vec2& d, const Vec2& image_velocity) {
+                           const Vec2& d, std::uint32_t image) {
         ContactManifold m;
         const Pose image_j{predicted_[i].x - d, predicted_[j].theta};
-        const BodyMotion& a = sys.motion[i];
-        const BodyMotion& b = sys.motion[j];
-        const double alert = settings_.alert_sweep > 0.0
-                                 ? pair_alert(std::hypot(a.vx - b.vx - image_velocity.x(), a.vy - b.vy - image_velocity.y()) +
-                                              spin_[i] + spin_[j])
-                                 : settings_.alert;
+        const double alert =
+            settings_.alert_sweep > 0.0
+                ? pair_alert(std::max(pair_speed(old_, i, j, image), pair_speed(sys.motion, i, j, image)))
+                : settings_.alert;
         collide(sys.shape[i], predicted_[i], sys.shape[j], image_j, alert, m);
         if (m.count == 0) return;
         m.set_bodies(i, j);
@@ -436,8 +505,9 @@ private:
     std::vector<Pose> predicted_;
     std::vector<Vec2> centre_;
     std::vector<double> bound_;
-    std::vector<double> spin_;  // |ω| times the bounding radius: the fastest a point turns about its centre
     double broad_alert_ = 0.0;  // the alert of the broad phase, at least every pair's
+    ContactGroup<PairLaw> more_pairs_, more_images_;  // redetect()'s
+    ContactGroup<WallLaw> more_walls_;
     ContactGroup<PairLaw> pairs_;
     ContactGroup<WallLaw> walls_;
     ContactGroup<PairLaw> images_;         // across a Lees–Edwards boundary (body j through its image above)

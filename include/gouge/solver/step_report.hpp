@@ -50,6 +50,7 @@ struct StepReport {
     std::size_t active_contacts = 0;   ///< contact points with r_n > 0
     std::size_t persistent_contacts = 0;  ///< warm-started from the previous step
     double max_overlap = 0.0;          ///< max(−g) at the predicted configuration
+    int redetections = 0;              ///< solves made again after a redetection (StepSettings::redetect)
     StageSeconds seconds;              ///< wall time per stage
 };
 

@@ -34,6 +34,9 @@ struct StepSettings {
     double alert = 0.01;               ///< alert distance of the detection
     double alert_sweep = 0.0;          ///< k: a pair's alert grows by k h times a bound on its points' relative
                                        ///< speed at the step's start (moreau_jean.hpp, docs/method.md); 0: fixed
+    int redetect = 0;                  ///< after the solve, detect again with the swept alert of the solved
+                                       ///< velocities and solve again if contacts were added, at most this many
+                                       ///< times (needs alert_sweep > 0)
     double overlap_correction = default_overlap_correction;  ///< β of the gap term β g/h of overlaps
     bool compute_error = true;         ///< natural-map error every step
     NlgsSettings nlgs;                 ///< tolerance and cap
@@ -48,6 +51,8 @@ struct StepSettings {
         require(theta >= 0.5 && theta <= 1.0, "step: theta must lie in [0.5, 1]");
         require(alert >= 0.0 && std::isfinite(alert), "step: the alert distance must be >= 0");
         require(alert_sweep >= 0.0 && alert_sweep <= 100.0, "step: the alert sweep must lie in [0, 100]");
+        require(redetect >= 0 && redetect <= 16, "step: redetect must lie in 0..16");
+        require(redetect == 0 || alert_sweep > 0.0, "step: redetect needs a swept alert (alert sweep > 0)");
         require(overlap_correction >= 0.0 && overlap_correction <= 1.0, "step: the overlap correction must lie in [0, 1]");
         require(nlgs.tolerance > 0.0, "step: the solver tolerance must be positive");
         require(nlgs.max_iterations >= 1, "step: the iteration cap must be at least 1");
