@@ -71,6 +71,7 @@ public:
         build_rows(sys, rep);
         rep.seconds.rows = clock.lap();
         add_free_velocities(sys);
+        if (settings_.redetect > 0) free_ = sys.motion;
         rep.seconds.free = clock.lap();
         warm_start(sys, rep);
         rep.seconds.warm_start = clock.lap();
@@ -225,8 +226,8 @@ private:
     // adds (a pair whose speed grew in the step: a grain tipping over a corner,
     // a chain giving way), at the same x_m. When there are any, the rows are
     // built anew with every impulse kept by its contact's key (the new ones
-    // at zero; the velocities already hold the kept ones) and the step is
-    // solved again from there. Returns whether it added contacts.
+    // at zero) and the velocities made from them, and the step is solved
+    // again from there. Returns whether it added contacts.
     bool redetect(System<S>& sys, StepReport& rep) {
         find_contacts(sys, more_pairs_, more_walls_, more_images_);
         auto points = [](const auto& g) {
@@ -251,6 +252,13 @@ private:
         pairs_.warm_start_from(kept_pairs);
         walls_.warm_start_from(kept_walls);
         images_.warm_start_from(kept_images);
+        // v = v_free + M⁻¹ Hᵀ R anew: a manifold that gained a point may number
+        // its points otherwise, so a kept impulse can sit on another point now
+        sys.motion = free_;
+        apply_impulses(pairs_, std::span<BodyMotion>(sys.motion));
+        apply_impulses(walls_, std::span<BodyMotion>(sys.motion));
+        if (const LeesEdwards* le = lees_edwards(sys))
+            apply_impulses(ImageContacts<PairLaw>{images_, le->body}, std::span<BodyMotion>(sys.motion));
         return true;
     }
 
@@ -508,6 +516,7 @@ private:
     double broad_alert_ = 0.0;  // the alert of the broad phase, at least every pair's
     ContactGroup<PairLaw> more_pairs_, more_images_;  // redetect()'s
     ContactGroup<WallLaw> more_walls_;
+    std::vector<BodyMotion> free_;  // v_free, which redetect() applies the kept impulses to
     ContactGroup<PairLaw> pairs_;
     ContactGroup<WallLaw> walls_;
     ContactGroup<PairLaw> images_;         // across a Lees–Edwards boundary (body j through its image above)
