@@ -173,6 +173,40 @@ TEST_CASE("Regular polygons with many sides approach the disk", "[shape][polygon
     }
 }
 
+TEST_CASE("Separated polygons keep the far end of a tilted incident side within the alert", "[collide][polygon]") {
+    // A square just above another's corner, tilted: the nearest point is not a
+    // clipped end of the incident side, so the gap is the exact distance d, and
+    // the incident side's clipped end nearest the reference line, within the
+    // alert, is a second point (its gap to the line, ≥ d), which a turn about the
+    // nearest point would otherwise bring onto the reference side unresisted.
+    std::mt19937_64 rng(11);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    const RegularPolygon<4> a{0.5}, b{0.5};
+    const double alert = 0.1;
+    int second = 0;
+    for (int t = 0; t < 20000; ++t) {
+        const double dir = 2 * std::numbers::pi * u(rng), dist = 0.72 + 0.35 * u(rng);
+        const Pose pa{{0, 0}, 2 * std::numbers::pi * u(rng)};
+        const Pose pb{dist * Vec2(std::cos(dir), std::sin(dir)), 2 * std::numbers::pi * u(rng)};
+        ContactManifold m;
+        collide(a, pa, b, pb, alert, m);
+        const double d = bg::distance(to_boost(a, pa), to_boost(b, pb));
+        if (m.count != 2 || d <= 0.0) continue;
+        const auto& near = m.point[0].gap <= m.point[1].gap ? m.point[0] : m.point[1];
+        const auto& far = m.point[0].gap <= m.point[1].gap ? m.point[1] : m.point[0];
+        // facing sides (both clipped ends, one normal) were two points before; the
+        // nearest point with the exact distance's own normal and a clipped end are the new pair
+        if ((m.point[0].normal - m.point[1].normal).norm() < 1e-9) continue;
+        ++second;
+        INFO("trial " << t);
+        CHECK(near.gap == Approx(d).epsilon(1e-9));
+        CHECK(far.gap < alert);
+        CHECK(far.gap >= near.gap);
+        CHECK((far.lever_i - near.lever_i).norm() > 1e-6);
+    }
+    CHECK(second > 20);  // 70 of these 20000 draws
+}
+
 TEST_CASE("Polygon against a wall: one vertex or a resting side's two", "[collide][polygon]") {
     ContactManifold fp;
     const RegularPolygon<4> sq{std::sqrt(0.5)};  // unit square

@@ -15,8 +15,10 @@
 //    length, so a face at rest keeps both points from step to step), one a
 //    vertex–side contact.
 // 4. Separated polygons: the gap is the exact Euclidean distance of the
-//    nearest features (vertex–side or vertex–vertex); they keep two points
-//    only when the clipped incident side holds the nearest point.
+//    nearest features (vertex–side or vertex–vertex); they keep both clipped
+//    points when the clipped incident side holds the nearest point, and
+//    otherwise add to the nearest point the clipped end nearest the reference
+//    line when it is within the alert.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -194,6 +196,14 @@ void clip_and_emit(const PolygonFrame<NP>& P, const PolygonFrame<NQ>& Q, int k, 
         }
         const Vec2 dir = d > 0.0 ? Vec2((on_q - on_p) / d) : nref;
         emit(0.5 * (on_p + on_q), d, 0, flip ? dir : Vec2(-dir));
+        // and the clipped end of the incident side nearest the reference line, when
+        // it is within the alert and not the nearest point: a tilted side turning
+        // about the nearest point brings that end onto the reference side within a
+        // step, which a single point lets through
+        int far = -1;
+        for (int c = 0; c < count; ++c)
+            if ((keep[c] - on_q).norm() > 1e-9 * (P.radius + Q.radius) && (far < 0 || g[c] < g[far])) far = c;
+        if (far >= 0) emit(keep[far] - 0.5 * g[far] * nref, g[far], 1, n);
         return;
     }
     if (count == 2) {  // side–side: the ends of the common segment
