@@ -93,6 +93,9 @@ struct ShearCellSettings {
         require(relaxation > 0.0 && relaxation < 2.0, "shear cell: the relaxation must lie in (0, 2)");
         require(skip_open >= 0 && skip_open <= 4096, "shear cell: skip-open must lie in 0..4096");
         require(check_every >= 1 && check_every <= 64, "shear cell: check-every must lie in 1..64");
+        require(alert_sweep >= 0.0 && alert_sweep <= 100.0, "shear cell: the alert sweep must lie in [0, 100]");
+        require(redetect >= 0 && redetect <= 16, "shear cell: redetect must lie in 0..16");
+        require(redetect == 0 || alert_sweep > 0.0, "shear cell: redetect needs a swept alert (--alert-sweep > 0)");
         require(max_strips >= 4 && max_strips <= 64 && max_strips % 4 == 0,
                 "shear cell: max-strips must be a multiple of 4 in 4..64");
     }
