@@ -173,12 +173,11 @@ TEST_CASE("Regular polygons with many sides approach the disk", "[shape][polygon
     }
 }
 
-TEST_CASE("Separated polygons keep the far end of a tilted incident side within the alert", "[collide][polygon]") {
-    // A square just above another's corner, tilted: the nearest point is not a
-    // clipped end of the incident side, so the gap is the exact distance d, and
-    // the incident side's clipped end nearest the reference line, within the
-    // alert, is a second point (its gap to the line, ≥ d), which a turn about the
-    // nearest point would otherwise bring onto the reference side unresisted.
+TEST_CASE("Separated polygons whose nearest point is a corner near a side get a second point", "[collide][polygon]") {
+    // A corner near the other square's side: the nearest point is not a clipped
+    // end of the incident side, so the gap is the exact distance d; the incident
+    // side's clipped end nearest the reference line, within the alert, is a
+    // second point with the reference side's normal (its gap to the line, ≥ d).
     std::mt19937_64 rng(11);
     std::uniform_real_distribution<double> u(0.0, 1.0);
     const RegularPolygon<4> a{0.5}, b{0.5};

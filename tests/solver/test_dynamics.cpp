@@ -447,15 +447,15 @@ TEST_CASE("Redetection adds the contacts that the solved velocities close", "[so
     // velocity, B–C (alert 0.02 + 0.1 × 1) joins and the step is solved again:
     // A and B at (2 − 0.3)/3 + 0.3 = 0.7667, C at 0.4667, B–C closing at
     // g/h = 0.3 and left 0.015 apart.
-    auto run = [](int redetect) {
+    auto run = [](int redetect, double k = 1.0, double gap = 0.03) {
         System<Disk> sys;
         sys.box = PeriodicBox{20.0};
         sys.add_particle(Disk{0.5}, Pose{{5.0, 1.0}, 0.0}, 1.0, {2.0, 0.0});
         sys.add_particle(Disk{0.5}, Pose{{6.0, 1.0}, 0.0});
-        sys.add_particle(Disk{0.5}, Pose{{7.03, 1.0}, 0.0});
+        sys.add_particle(Disk{0.5}, Pose{{7.0 + gap, 1.0}, 0.0});
         StepSettings st = tight(0.1);
         st.alert = 0.02;
-        st.alert_sweep = 1.0;
+        st.alert_sweep = k;
         st.redetect = redetect;
         MoreauJean<Disk, Coulomb, RoughWall> stepper(Coulomb(0.4), RoughWall{}, st);
         const StepReport rep = stepper.step(sys);
@@ -471,6 +471,15 @@ TEST_CASE("Redetection adds the contacts that the solved velocities close", "[so
     CHECK(sys1.motion[1].vx == Approx(2.3 / 3.0).margin(1e-9));
     CHECK(sys1.motion[2].vx == Approx(1.4 / 3.0).margin(1e-9));
     CHECK(rep1.pair_contacts == 2u);
+
+    // k = 0.5 and a gap of 0.045: the first pass finds B–C (alert 0.02 + 0.05 × 1);
+    // the second solve closes it at g/h = 0.45 only, whose alert (0.0425) is below
+    // the gap: the second pass keeps what the first found, adds nothing, and the
+    // step ends at the closed form (A, B at 2.45/3, C at 1.1/3, 0.0225 apart).
+    const auto [gap2, sys2, rep2] = run(2, 0.5, 0.045);
+    CHECK(rep2.redetections == 1);
+    CHECK(gap2 == Approx(0.0225).margin(1e-9));
+    CHECK(sys2.motion[2].vx == Approx(1.1 / 3.0).margin(1e-9));
 
     StepSettings bad = tight(0.1);
     bad.redetect = 1;  // without a swept alert there is nothing to redetect with

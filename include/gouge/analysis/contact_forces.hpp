@@ -21,8 +21,9 @@ struct PairForce {
 };
 
 /// Pair forces of a contact group, impulses divided by the time step h: one
-/// per manifold (the sum over its points, which share the normal of the
-/// reference side), in the manifolds' order whatever the rows' order. Only
+/// per manifold (the sum over its points, in the frame of its first point:
+/// the points of a side–side pair share the reference side's normal), in the
+/// manifolds' order whatever the rows' order. Only
 /// force-bearing pairs (f_n > 0).
 template <ContactLaw L>
 std::vector<PairForce> pair_forces(const ContactGroup<L>& pairs, double h) {
@@ -34,8 +35,15 @@ std::vector<PairForce> pair_forces(const ContactGroup<L>& pairs, double h) {
     }
     for (std::size_t c = 0; c < pairs.size(); ++c) {
         PairForce& p = out[pairs.manifold[c]];
-        p.fn += pairs.rows[c].R[0] / h;
-        p.ft += pairs.rows[c].R[1] / h;
+        const auto& r = pairs.rows[c];
+        if (r.nx == p.normal.x() && r.ny == p.normal.y()) {
+            p.fn += r.R[0] / h;
+            p.ft += r.R[1] / h;
+        } else {  // a point with a normal of its own (a separated polygon pair's second point): its force in the first's frame
+            const Vec2 n(r.nx, r.ny), f = r.R[0] * n + r.R[1] * perp(n);
+            p.fn += f.dot(p.normal) / h;
+            p.ft += f.dot(perp(p.normal)) / h;
+        }
     }
     std::erase_if(out, [](const PairForce& f) { return !(f.fn > 0.0); });
     return out;

@@ -26,7 +26,9 @@ struct ContactFrame {
 };
 
 /// The contact of one pair of bodies: up to two points, which share the pair's
-/// bodies, normal (that of the reference side) and branch vector.
+/// bodies and branch vector, and the normal of the reference side, except the
+/// second point of a separated polygon pair whose first is its nearest point
+/// (polygon_polygon.hpp, step 4).
 struct ContactManifold {
     ContactFrame point[2];
     int count = 0;

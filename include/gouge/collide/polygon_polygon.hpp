@@ -18,7 +18,7 @@
 //    nearest features (vertex–side or vertex–vertex); they keep both clipped
 //    points when the clipped incident side holds the nearest point, and
 //    otherwise add to the nearest point the clipped end nearest the reference
-//    line when it is within the alert.
+//    line when it is within the alert, with the reference side's normal.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -197,13 +197,16 @@ void clip_and_emit(const PolygonFrame<NP>& P, const PolygonFrame<NQ>& Q, int k, 
         const Vec2 dir = d > 0.0 ? Vec2((on_q - on_p) / d) : nref;
         emit(0.5 * (on_p + on_q), d, 0, flip ? dir : Vec2(-dir));
         // and the clipped end of the incident side nearest the reference line, when
-        // it is within the alert and not the nearest point: a tilted side turning
-        // about the nearest point brings that end onto the reference side within a
-        // step, which a single point lets through
-        int far = -1;
+        // it is within the alert and not the nearest point, with the reference
+        // side's normal. Such a pair is a corner near the other's side: the end
+        // found lies beside the nearest point (within 0.016 d in random draws of
+        // squares to octagons), so it adds the reference side's normal there rather
+        // than the side's other end, which a few of these pairs also have within the
+        // alert and do not get (docs/performance.md, "Contacts that close within a step")
+        int second = -1;
         for (int c = 0; c < count; ++c)
-            if ((keep[c] - on_q).norm() > 1e-9 * (P.radius + Q.radius) && (far < 0 || g[c] < g[far])) far = c;
-        if (far >= 0) emit(keep[far] - 0.5 * g[far] * nref, g[far], 1, n);
+            if ((keep[c] - on_q).norm() > 1e-9 * (P.radius + Q.radius) && (second < 0 || g[c] < g[second])) second = c;
+        if (second >= 0) emit(keep[second] - 0.5 * g[second] * nref, g[second], 1, n);
         return;
     }
     if (count == 2) {  // side–side: the ends of the common segment

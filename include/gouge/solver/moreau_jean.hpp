@@ -29,6 +29,7 @@
 // third body (image_contacts.hpp), and particles leaving through the top or
 // the bottom come back through the other side with the images' velocity
 // subtracted or added (Lees & Edwards 1972).
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -230,12 +231,17 @@ private:
     // again from there. Returns whether it added contacts.
     bool redetect(System<S>& sys, StepReport& rep) {
         find_contacts(sys, more_pairs_, more_walls_, more_images_);
+        // from the second pass on the solved velocities can be slower than the
+        // last pass's, and an alert smaller: every pair found before is kept
+        keep_found(pairs_, more_pairs_);
+        keep_found(walls_, more_walls_);
+        keep_found(images_, more_images_);
         auto points = [](const auto& g) {
             std::size_t c = 0;
             for (const auto& m : g.manifolds) c += static_cast<std::size_t>(m.count);
             return c;
         };
-        // the alerts only grew, at the same configuration: the old points are among the new
+        // the old points are among the new: an unchanged count adds nothing
         if (points(more_pairs_) + points(more_walls_) + points(more_images_) ==
             points(pairs_) + points(walls_) + points(images_))
             return false;
@@ -404,6 +410,26 @@ private:
                 bound_.push_back(bound_[i]);
                 image_of_.push_back(i);
             }
+    }
+    // Puts into `found` each manifold of `old` that it lacks, or in which it has
+    // fewer points (by the pair's bodies), so that redetection only adds.
+    template <class Group>
+    static void keep_found(const Group& old, Group& found) {
+        std::vector<std::pair<std::uint64_t, std::uint32_t>> index;
+        index.reserve(found.manifolds.size());
+        auto bodies = [](const ContactManifold& m) {
+            return (static_cast<std::uint64_t>(m.point[0].i) << 32) | m.point[0].j;
+        };
+        for (std::uint32_t k = 0; k < found.manifolds.size(); ++k) index.emplace_back(bodies(found.manifolds[k]), k);
+        std::sort(index.begin(), index.end());
+        for (const ContactManifold& m : old.manifolds) {
+            const auto it = std::lower_bound(index.begin(), index.end(), std::pair{bodies(m), std::uint32_t{0}});
+            if (it == index.end() || it->first != bodies(m)) {
+                found.manifolds.push_back(m);
+            } else if (found.manifolds[it->second].count < m.count) {
+                found.manifolds[it->second] = m;
+            }
+        }
     }
     // The alert distance of a pair whose points approach at most at `speed`:
     // the fixed alert plus k h speed (k = alert_sweep), the most their gap can
