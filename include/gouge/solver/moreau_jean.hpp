@@ -33,6 +33,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <span>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -168,15 +169,15 @@ private:
             walls_.impulses_by_key(previous_walls_);
         }
         warm_start_loaded_ = false;
-        find_contacts(sys, pairs_, walls_, images_);
+        find_contacts(sys, pairs_, walls_, images_, false);
     }
 
     // The manifolds at x_m of every pair within its alert (pair_alert) of the
     // other, into the three groups (cleared first). The pair's speed is the
-    // larger of its bounds at the step's start (old_) and at sys.motion: the
-    // same velocities in detect(), the solved ones in redetect().
+    // larger of its bounds at the step's start (old_) and, when `solved`, at
+    // sys.motion (redetect(); in detect() they are old_ itself).
     void find_contacts(const System<S>& sys, ContactGroup<PairLaw>& pairs, ContactGroup<WallLaw>& walls,
-                       ContactGroup<PairLaw>& images) {
+                       ContactGroup<PairLaw>& images, bool solved) {
         const double h = settings_.dt, th = settings_.theta;
         const std::size_t n = sys.particle_count();
         const bool swept = settings_.alert_sweep > 0.0;
@@ -187,7 +188,7 @@ private:
         const LeesEdwards* le = lees_edwards(sys);
         const std::vector<BodyMotion>* const velocities[] = {&old_, &sys.motion};
         if (swept)
-            for (const std::vector<BodyMotion>* v : velocities) {
+            for (const std::vector<BodyMotion>* v : std::span(velocities, solved ? 2 : 1)) {
                 for (std::size_t i = 0; i < n; ++i)
                     fastest = std::max(fastest, std::hypot((*v)[i].vx, (*v)[i].vy) + std::abs((*v)[i].w) * bound_[i]);
                 for (std::size_t k = 0; k < sys.wall.size(); ++k)
@@ -202,9 +203,9 @@ private:
         grid_.build(centre_, bound_, sys.box, broad_alert_);
         grid_.for_each_pair([&](std::uint32_t i, std::uint32_t j, const Vec2& d) {
             if (j < n) {
-                add_pair_manifold(pairs, sys, i, j, d, std::numeric_limits<std::uint32_t>::max());
+                add_pair_manifold(pairs, sys, i, j, d, std::numeric_limits<std::uint32_t>::max(), solved);
             } else if (i < n) {  // j is an image above the cell: a contact across the sliding boundary
-                add_pair_manifold(images, sys, i, image_of_[j - n], d, le->body);
+                add_pair_manifold(images, sys, i, image_of_[j - n], d, le->body, solved);
             }
         });
         for (std::size_t k = 0; k < sys.wall.size(); ++k) {
@@ -213,8 +214,10 @@ private:
             w.y += (1.0 - th) * h * old_[body].vy;
             for (std::uint32_t i = 0; i < n; ++i) {
                 ContactManifold m;
-                const double alert = swept ? pair_alert(std::max(wall_speed(old_, i, body), wall_speed(sys.motion, i, body)))
-                                           : settings_.alert;
+                const double alert =
+                    !swept ? settings_.alert
+                           : pair_alert(solved ? std::max(wall_speed(old_, i, body), wall_speed(sys.motion, i, body))
+                                               : wall_speed(old_, i, body));
                 collide(sys.shape[i], predicted_[i], w, alert, m);
                 if (m.count == 0) continue;
                 m.set_bodies(i, body);
@@ -230,7 +233,7 @@ private:
     // at zero) and the velocities made from them, and the step is solved
     // again from there. Returns whether it added contacts.
     bool redetect(System<S>& sys, StepReport& rep) {
-        find_contacts(sys, more_pairs_, more_walls_, more_images_);
+        find_contacts(sys, more_pairs_, more_walls_, more_images_, true);
         // from the second pass on the solved velocities can be slower than the
         // last pass's, and an alert smaller: every pair found before is kept
         keep_found(pairs_, more_pairs_);
@@ -261,10 +264,7 @@ private:
         // v = v_free + M⁻¹ Hᵀ R anew: a manifold that gained a point may number
         // its points otherwise, so a kept impulse can sit on another point now
         sys.motion = free_;
-        apply_impulses(pairs_, std::span<BodyMotion>(sys.motion));
-        apply_impulses(walls_, std::span<BodyMotion>(sys.motion));
-        if (const LeesEdwards* le = lees_edwards(sys))
-            apply_impulses(ImageContacts<PairLaw>{images_, le->body}, std::span<BodyMotion>(sys.motion));
+        apply_every_impulse(sys);
         return true;
     }
 
@@ -310,6 +310,10 @@ private:
     void warm_start(System<S>& sys, StepReport& rep) {
         rep.persistent_contacts = pairs_.warm_start_from(previous_pairs_) + walls_.warm_start_from(previous_walls_) +
                                   images_.warm_start_from(previous_pairs_);
+        apply_every_impulse(sys);
+    }
+    // v ← v + M⁻¹ Hᵀ R of every group's rows (the images' through the height).
+    void apply_every_impulse(System<S>& sys) {
         apply_impulses(pairs_, std::span<BodyMotion>(sys.motion));
         apply_impulses(walls_, std::span<BodyMotion>(sys.motion));
         if (const LeesEdwards* le = lees_edwards(sys))
@@ -458,13 +462,13 @@ private:
     // j's image above a Lees–Edwards cell, which also moves with body `image`),
     // appended to group g if they touch.
     void add_pair_manifold(ContactGroup<PairLaw>& g, const System<S>& sys, std::uint32_t i, std::uint32_t j,
-                           const Vec2& d, std::uint32_t image) {
+                           const Vec2& d, std::uint32_t image, bool solved) {
         ContactManifold m;
         const Pose image_j{predicted_[i].x - d, predicted_[j].theta};
         const double alert =
-            settings_.alert_sweep > 0.0
-                ? pair_alert(std::max(pair_speed(old_, i, j, image), pair_speed(sys.motion, i, j, image)))
-                : settings_.alert;
+            !(settings_.alert_sweep > 0.0) ? settings_.alert
+            : pair_alert(solved ? std::max(pair_speed(old_, i, j, image), pair_speed(sys.motion, i, j, image))
+                                : pair_speed(old_, i, j, image));
         collide(sys.shape[i], predicted_[i], sys.shape[j], image_j, alert, m);
         if (m.count == 0) return;
         m.set_bodies(i, j);
