@@ -182,7 +182,7 @@ TEST_CASE("Separated polygons whose nearest point is a corner near a side get a 
     std::uniform_real_distribution<double> u(0.0, 1.0);
     const RegularPolygon<4> a{0.5}, b{0.5};
     const double alert = 0.1;
-    int second = 0;
+    int second = 0, vertex_vertex = 0;
     for (int t = 0; t < 20000; ++t) {
         const double dir = 2 * std::numbers::pi * u(rng), dist = 0.72 + 0.35 * u(rng);
         const Pose pa{{0, 0}, 2 * std::numbers::pi * u(rng)};
@@ -202,8 +202,15 @@ TEST_CASE("Separated polygons whose nearest point is a corner near a side get a 
         CHECK(far.gap < alert);
         CHECK(far.gap >= near.gap);
         CHECK((far.lever_i - near.lever_i).norm() > 1e-6);
+        // the nearest features are corner and corner: the gap's normal is no side's normal
+        bool side_normal = false;
+        for (int k = 0; k < 4; ++k)
+            for (const Pose* p : {&pa, &pb})
+                side_normal |= std::abs(std::abs(RegularPolygon<4>::side_normal(*p, k).dot(near.normal)) - 1.0) < 1e-9;
+        vertex_vertex += side_normal ? 0 : 1;
     }
     CHECK(second > 20);  // 70 of these 20000 draws
+    CHECK(vertex_vertex * 10 >= second * 9);  // all of them here; 596 of 597 in 200 000 draws at this alert
 }
 
 TEST_CASE("Polygon against a wall: one vertex or a resting side's two", "[collide][polygon]") {

@@ -198,11 +198,12 @@ void clip_and_emit(const PolygonFrame<NP>& P, const PolygonFrame<NQ>& Q, int k, 
         emit(0.5 * (on_p + on_q), d, 0, flip ? dir : Vec2(-dir));
         // and the clipped end of the incident side nearest the reference line, when
         // it is within the alert and not the nearest point, with the reference
-        // side's normal. Such a pair is a corner near the other's side: the end
-        // found lies beside the nearest point (within 0.016 d in random draws of
-        // squares to octagons), so it adds the reference side's normal there rather
-        // than the side's other end, which a few of these pairs also have within the
-        // alert and do not get (docs/performance.md, "Contacts that close within a step")
+        // side's normal. In random draws every such pair has a vertex–vertex nearest
+        // feature, whose normal (corner to corner, 2–22° from the reference normal)
+        // turns as one corner slides past the other onto the reference side: the
+        // second point, beside the nearest (within 0.02 d), holds the line that corner
+        // then meets. The side's far end, which a few pairs also have within the
+        // alert, is not added (docs/performance.md, "Contacts that close within a step")
         int second = -1;
         for (int c = 0; c < count; ++c)
             if ((keep[c] - on_q).norm() > 1e-9 * (P.radius + Q.radius) && (second < 0 || g[c] < g[second])) second = c;
