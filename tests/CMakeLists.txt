@@ -43,20 +43,20 @@ if(TARGET gouge-shear)
   # alike on every build (and with the recorded hash on the reference build)
   add_test(NAME determinism.state_hash_2_threads COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gouge-shear>
            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/determinism-2 -DREFERENCE_BUILD=${reference_build} -DTHREADS=2
-           -DRECORDED=f8735fe71df828b0 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.cmake)
+           -DRECORDED=1928071c93571576 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.cmake)
   set_tests_properties(determinism.state_hash_2_threads PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=passive")
   add_test(NAME determinism.state_hash COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gouge-shear>
            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/determinism -DREFERENCE_BUILD=${reference_build} -DTHREADS=1
-           -DRECORDED=f8735fe71df828b0 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.cmake)
+           -DRECORDED=1928071c93571576 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.cmake)
   # the tolerance tested on two sweeps of every 16 (--check-every 16): the same trajectory on 1 and 2 threads
   add_test(NAME determinism.state_hash_check_every COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gouge-shear>
            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/determinism-check-every -DREFERENCE_BUILD=${reference_build} -DTHREADS=2
-           "-DEXTRA=--check-every;16" -DRECORDED=b1f44b128e2a4bd2 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.cmake)
+           "-DEXTRA=--check-every;16" -DRECORDED=e1823ecee2365ad5 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.cmake)
   set_tests_properties(determinism.state_hash_check_every PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=passive")
   # skipping open contacts (--skip-open): the same trajectory on 1 and 2 threads, recorded at 6f1c985
   add_test(NAME determinism.state_hash_skip_open COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gouge-shear>
            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/determinism-skip-open -DREFERENCE_BUILD=${reference_build} -DTHREADS=2
-           "-DEXTRA=--skip-open;64" -DRECORDED=c1744a0ea33cf180 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.cmake)
+           "-DEXTRA=--skip-open;64" -DRECORDED=5da1fddb58073573 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.cmake)
   set_tests_properties(determinism.state_hash_skip_open PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=passive")
   add_test(NAME physics.bands COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/physics_bands.sh $<TARGET_FILE:gouge-shear>
            ${CMAKE_CURRENT_SOURCE_DIR}/data/physics_bands.json ${CMAKE_CURRENT_BINARY_DIR}/physics-bands)

@@ -86,7 +86,8 @@ inline void declare_options(CLI::App& app, Options& o) {
            0.0, 100.0);
     number(app, "redetect", c.redetect,
            "after the solve, detect again with the swept alert of the solved velocities and solve again if that "
-           "adds contacts, at most this many times a step (needs --alert-sweep > 0; docs/method.md)",
+           "adds contacts, at most this many times a step (needs --alert-sweep > 0; 0 with --alert-sweep 0; "
+           "docs/method.md)",
            0, 16);
     number(app, "tol", c.tolerance, "NLGS tolerance (quad norm)", 1e-14, 1.0);
     number(app, "max-iter", c.max_iterations, "NLGS iteration cap", 1, 100000000);
@@ -168,6 +169,13 @@ inline void finish_options(CLI::App& app, Options& o) {
                                     "cell's height, which an fc2d problem cannot hold; use it with --cell walls");
         if (o.mu_r > 0.0)
             throw UsageError("--fc2d-at: fc2d problems have no rolling unknown; use it with --mu-r 0");
+    }
+    // with the fixed alert there is nothing to redetect with: --alert-sweep 0 turns redetection off too,
+    // unless --redetect asks for it
+    if (c.alert_sweep == 0.0 && c.redetect > 0) {
+        if (app.count("--redetect") > 0) throw UsageError("--redetect needs a swept alert (--alert-sweep > 0)");
+        c.redetect = 0;
+        app.get_option("--redetect")->default_str("0");  // and config.toml says so
     }
     c.validate();
     // config.toml holds what this run used, and nothing that a rerun from it would refuse

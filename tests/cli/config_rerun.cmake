@@ -1,9 +1,11 @@
 # --config: a run's config.toml repeats it bit for bit. A first run with
 # options off their defaults (rolling friction, tolerance, seed, the bulk
-# margin), then `--config FIRST/config.toml --out SECOND`: the two state hashes
-# must be equal, and the second run's config.toml the first's but for --out.
+# margin, the fixed alert, which turns the default redetection off), then
+# `--config FIRST/config.toml --out SECOND`: the two state hashes must be
+# equal, both runs without redetection, and the second run's config.toml the
+# first's but for --out.
 file(REMOVE_RECURSE ${OUT})
-execute_process(COMMAND ${EXE} --particles 80 --strain 0.03 --seed 5 --mu-r 0.05 --tol 2e-4 --bulk-margin 2
+execute_process(COMMAND ${EXE} --particles 80 --strain 0.03 --seed 5 --mu-r 0.05 --tol 2e-4 --bulk-margin 2 --alert-sweep 0
                         --quiet --out ${OUT}/first RESULT_VARIABLE rc OUTPUT_QUIET)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "the first run exited with ${rc}")
@@ -19,6 +21,7 @@ foreach(run first second)
   file(READ ${OUT}/${run}/summary.json summary)
   string(JSON hash_${run} GET "${summary}" state_hash)
   string(JSON mu_r_${run} GET "${summary}" mu_r)
+  string(JSON redetect_${run} GET "${summary}" redetect)
   file(READ ${OUT}/${run}/config.toml config_${run})
   string(REGEX REPLACE "\nout=[^\n]*" "" config_${run} "${config_${run}}")
 endforeach()
@@ -27,6 +30,9 @@ if(NOT hash_first STREQUAL hash_second)
 endif()
 if(NOT mu_r_second EQUAL 0.05)
   message(FATAL_ERROR "the run from config.toml has mu_r ${mu_r_second}, not 0.05")
+endif()
+if(NOT redetect_first EQUAL 0 OR NOT redetect_second EQUAL 0)
+  message(FATAL_ERROR "--alert-sweep 0 left redetection on: ${redetect_first} and ${redetect_second}")
 endif()
 if(NOT config_first STREQUAL config_second)
   message(FATAL_ERROR "the two config.toml differ beyond --out")

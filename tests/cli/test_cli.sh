@@ -26,7 +26,7 @@ expect_error "needs --shape polygon" --sides 6
 expect_error "rolling friction is for disks" --shape polygon --sides 6 --mu-r 0.1
 expect_error "shape: ellipse not in {disk,polygon}" --shape ellipse
 expect_error "max-overlap" --max-overlap -1
-expect_error "redetect needs a swept alert" --redetect 2
+expect_error "redetect needs a swept alert" --alert-sweep 0 --redetect 2
 expect_error "alert-sweep: -1 is out of range" --alert-sweep -1
 expect_error "max-unconverged-steps" --max-unconverged-steps -3
 expect_error "fc2d-at: 'x' is not a number" --fc2d-at 3,x

@@ -84,10 +84,12 @@ SolverTally shear_steps(Cell& cell, int steps) {
         t.worst_error = std::max(t.worst_error, c.report.natural_map_error);
         t.updates += static_cast<double>(c.report.solve.updates);
         t.skipped += static_cast<double>(c.report.solve.skipped);
-        // every sweep either updated a contact or skipped it
+        // every sweep either updated a contact or skipped it (a step solved again after a
+        // redetection has had other rows in its earlier solves)
         const auto rows = cell.stepper().pair_contacts().size() + cell.stepper().wall_contacts().size();
-        REQUIRE(c.report.solve.updates + c.report.solve.skipped ==
-                rows * static_cast<std::size_t>(c.report.solve.iterations));
+        if (c.report.redetections == 0)
+            REQUIRE(c.report.solve.updates + c.report.solve.skipped ==
+                    rows * static_cast<std::size_t>(c.report.solve.iterations));
         if (c.report.solve.converged) REQUIRE(c.report.solve.last_sweep_skipped == 0);  // it ended on a full sweep
     }
     return t;

@@ -57,8 +57,11 @@ struct ShearCellSettings {
     double overlap_correction = default_overlap_correction;  ///< β: overlaps enter the gap term as β g/h (1: g/h,
                                        ///< pushed apart in one step; 0 lets them drift, 10-25 % of d for triangles and squares at γ = 2)
     double alert = 0.02;             ///< alert distance / d
-    double alert_sweep = 0.0;        ///< k of the shear's swept alert (StepSettings::alert_sweep; the compaction: 0)
-    int redetect = 0;                ///< the shear's redetections a step (StepSettings::redetect; the compaction: 0)
+    double alert_sweep = 1.0;        ///< k of the shear's swept alert (StepSettings::alert_sweep; the compaction: 0;
+                                     ///< 1 with redetect 2 keeps the largest overlap of disks and octagons below 1 % of d
+                                     ///< at the default step, docs/performance.md, "Contacts that close within a step")
+    int redetect = 2;                ///< the shear's redetections a step (StepSettings::redetect; the compaction: 0;
+                                     ///< 0 when alert_sweep is 0)
     double tolerance = NlgsSettings{}.tolerance;  ///< NLGS tolerance (quad norm)
     int max_iterations = 2000;       ///< NLGS iteration cap
     bool conjugate_gradient = false;  ///< NNCG-accelerated NLGS (solver/nlgs.hpp; serial, contact order)
@@ -95,7 +98,6 @@ struct ShearCellSettings {
         require(check_every >= 1 && check_every <= 64, "shear cell: check-every must lie in 1..64");
         require(alert_sweep >= 0.0 && alert_sweep <= 100.0, "shear cell: the alert sweep must lie in [0, 100]");
         require(redetect >= 0 && redetect <= 16, "shear cell: redetect must lie in 0..16");
-        require(redetect == 0 || alert_sweep > 0.0, "shear cell: redetect needs a swept alert (--alert-sweep > 0)");
         require(max_strips >= 4 && max_strips <= 64 && max_strips % 4 == 0,
                 "shear cell: max-strips must be a multiple of 4 in 4..64");
     }
@@ -337,7 +339,7 @@ private:
         st.max_strips = s_.max_strips;
         st.alert = s_.alert;
         st.alert_sweep = s_.alert_sweep;
-        st.redetect = s_.redetect;
+        st.redetect = s_.alert_sweep > 0.0 ? s_.redetect : 0;  // the fixed alert finds nothing new
         st.nlgs.tolerance = s_.tolerance;
         st.nlgs.max_iterations = s_.max_iterations;
         st.nlgs.conjugate_gradient = s_.conjugate_gradient;

@@ -34,6 +34,7 @@ struct StepSettings {
     double alert = 0.01;               ///< alert distance of the detection
     double alert_sweep = 0.0;          ///< k: a pair's alert grows by k h times a bound on its points' relative
                                        ///< speed at the step's start (moreau_jean.hpp, docs/method.md); 0: fixed
+                                       ///< (the shear cell's shear: 1, ShearCellSettings)
     int redetect = 0;                  ///< after the solve, detect again with the swept alert of the solved
                                        ///< velocities and solve again if contacts were added, at most this many
                                        ///< times (needs alert_sweep > 0)
