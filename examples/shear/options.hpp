@@ -173,7 +173,9 @@ inline void finish_options(CLI::App& app, Options& o) {
     // with the fixed alert there is nothing to redetect with: --alert-sweep 0 turns redetection off too,
     // unless --redetect asks for it
     if (c.alert_sweep == 0.0 && c.redetect > 0) {
-        if (app.count("--redetect") > 0) throw UsageError("--redetect needs a swept alert (--alert-sweep > 0)");
+        if (app.count("--redetect") > 0)
+            throw UsageError("--redetect needs a swept alert (--alert-sweep > 0); with --alert-sweep 0, give "
+                             "--redetect 0 or leave it out (here and in --config's file)");
         c.redetect = 0;
         app.get_option("--redetect")->default_str("0");  // and config.toml says so
     }

@@ -210,7 +210,7 @@ TEST_CASE("Separated polygons whose nearest point is a corner near a side get a 
         vertex_vertex += side_normal ? 0 : 1;
     }
     CHECK(second > 20);  // 70 of these 20000 draws
-    CHECK(vertex_vertex * 10 >= second * 9);  // all of them here; 596 of 597 in 200 000 draws at this alert
+    CHECK(vertex_vertex >= second - 1);  // all of them here; 596 of 597 in 200 000 draws at this alert
 }
 
 TEST_CASE("Polygon against a wall: one vertex or a resting side's two", "[collide][polygon]") {

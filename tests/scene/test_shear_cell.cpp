@@ -73,6 +73,7 @@ void check_cell(Law law, std::size_t n, double strain, bool restore, double over
 struct SolverTally {
     double sweeps = 0.0, converged = 0.0, worst_error = 0.0;  ///< sweeps, converged steps, worst natural-map error
     double updates = 0.0, skipped = 0.0;                      ///< local solves made and not made
+    int tallied = 0;                                          ///< steps whose tally was checked (one solve)
 };
 template <class Cell>
 SolverTally shear_steps(Cell& cell, int steps) {
@@ -87,11 +88,14 @@ SolverTally shear_steps(Cell& cell, int steps) {
         // every sweep either updated a contact or skipped it (a step solved again after a
         // redetection has had other rows in its earlier solves)
         const auto rows = cell.stepper().pair_contacts().size() + cell.stepper().wall_contacts().size();
-        if (c.report.redetections == 0)
+        if (c.report.redetections == 0) {
             REQUIRE(c.report.solve.updates + c.report.solve.skipped ==
                     rows * static_cast<std::size_t>(c.report.solve.iterations));
+            ++t.tallied;
+        }
         if (c.report.solve.converged) REQUIRE(c.report.solve.last_sweep_skipped == 0);  // it ended on a full sweep
     }
+    REQUIRE(t.tallied > steps / 2);  // most steps are solved once
     return t;
 }
 

@@ -198,11 +198,11 @@ void clip_and_emit(const PolygonFrame<NP>& P, const PolygonFrame<NQ>& Q, int k, 
         emit(0.5 * (on_p + on_q), d, 0, flip ? dir : Vec2(-dir));
         // and the clipped end of the incident side nearest the reference line, when
         // it is within the alert and not the nearest point, with the reference
-        // side's normal. In random draws every such pair has a vertex–vertex nearest
-        // feature, whose normal (corner to corner, 2–22° from the reference normal)
-        // turns as one corner slides past the other onto the reference side: the
-        // second point, beside the nearest (within 0.02 d), holds the line that corner
-        // then meets. The side's far end, which a few pairs also have within the
+        // side's normal. In random draws all such pairs but one in 597 have vertex–vertex
+        // nearest features, whose normal (corner to corner, a median 2.5–8.2° and at
+        // most 22° from the reference normal) turns as one corner slides past the other
+        // onto the reference side: the second point, beside the nearest (at most 0.019
+        // of the circumscribed diameter away), holds the line that corner then meets. The side's far end, which a few pairs also have within the
         // alert, is not added (docs/performance.md, "Contacts that close within a step")
         int second = -1;
         for (int c = 0; c < count; ++c)
