@@ -58,6 +58,12 @@ if(TARGET gouge-shear)
            -DOUT=${CMAKE_CURRENT_BINARY_DIR}/determinism-skip-open -DREFERENCE_BUILD=${reference_build} -DTHREADS=2
            "-DEXTRA=--skip-open;64" -DRECORDED=5da1fddb58073573 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.cmake)
   set_tests_properties(determinism.state_hash_skip_open PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=passive")
+  # the Lees-Edwards cell at the default swept alert and its redetections, wide enough for strips: the same
+  # trajectory on 1 and 2 threads (no recorded hash)
+  add_test(NAME determinism.lees_edwards_2_threads COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gouge-shear>
+           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/determinism-le -DREFERENCE_BUILD=OFF -DTHREADS=2 -DPARTICLES=300
+           "-DEXTRA=--cell;lees-edwards" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/determinism.cmake)
+  set_tests_properties(determinism.lees_edwards_2_threads PROPERTIES ENVIRONMENT "OMP_WAIT_POLICY=passive")
   add_test(NAME physics.bands COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/physics_bands.sh $<TARGET_FILE:gouge-shear>
            ${CMAKE_CURRENT_SOURCE_DIR}/data/physics_bands.json ${CMAKE_CURRENT_BINARY_DIR}/physics-bands)
   add_test(NAME cli.small_run_lees_edwards COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:gouge-shear>

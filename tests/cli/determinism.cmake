@@ -16,12 +16,16 @@
 # the new value with the commit that changes it.
 # EXTRA: further options of both runs (a list), e.g. --skip-open;64 for the
 # trajectory with open contacts skipped.
+# PARTICLES: the cell's size (80 unless given).
+if(NOT DEFINED PARTICLES)
+  set(PARTICLES 80)
+endif()
 set(recorded_hash "${RECORDED}")
 set(threads_a 1)
 set(threads_b ${THREADS})
 foreach(run a b)
   file(REMOVE_RECURSE ${OUT}/${run})
-  execute_process(COMMAND ${EXE} --particles 80 --strain 0.04 --seed 3 --quiet --threads ${threads_${run}} ${EXTRA} --out ${OUT}/${run}
+  execute_process(COMMAND ${EXE} --particles ${PARTICLES} --strain 0.04 --seed 3 --quiet --threads ${threads_${run}} ${EXTRA} --out ${OUT}/${run}
                   RESULT_VARIABLE rc OUTPUT_QUIET)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "gouge-shear exited with ${rc}")

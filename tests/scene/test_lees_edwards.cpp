@@ -219,7 +219,8 @@ TEST_CASE("Lees-Edwards cell on strips: rows across the boundary swept after the
     s.lees_edwards = true;
     s.check_every = 1;  // the state whose two solves below agree to 0.11 % (with --check-every 16: 0.34 %, another state)
     s.alert_sweep = 0.0;  // and the fixed alert's (the default swept alert's state: 1.2 %; a frictional step's
-                          // solution need not be unique, so how close two solves come depends on the state)
+                          // solution need not be unique, so how close two solves come depends on the state;
+                          // the default's 1 and 2 threads: the determinism.lees_edwards_2_threads test)
     auto shear = [&](int threads, double strain) {
         ShearCellSettings t = s;
         t.threads = threads;
