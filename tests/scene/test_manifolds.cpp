@@ -36,6 +36,7 @@ TEST_CASE("Shuffled contact rows give the same analysis: the analysis reads mani
     ShearCellSettings s;
     s.particles = 150;
     s.seed = 2;
+    s.max_iterations = 300;  // any state with side-side pairs will do: capped solves, a fraction of the time
     ShearCell<RegularPolygon<4>, Coulomb> cell(s, Coulomb(0.4));
     cell.compact();
     cell.start_shear();

@@ -177,6 +177,7 @@ TEST_CASE("Strip NLGS: the blocks partition the contacts and 1 and 2 threads giv
     ShearCellSettings s;
     s.particles = 300;
     s.strain = 0.01;
+    s.max_iterations = 300;  // the schedule and the bits need a sheared state, not a converged one
     ShearCell<Disk, Coulomb> cell(s, Coulomb(0.4));
     cell.compact();
     cell.start_shear();
