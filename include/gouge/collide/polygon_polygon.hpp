@@ -202,8 +202,9 @@ void clip_and_emit(const PolygonFrame<NP>& P, const PolygonFrame<NQ>& Q, int k, 
         // nearest features, whose normal (corner to corner, a median 2.5–8.2° and at
         // most 22° from the reference normal) turns as one corner slides past the other
         // onto the reference side: the second point, beside the nearest (at most 0.019
-        // of the circumscribed diameter away), holds the line that corner then meets. The side's far end, which a few pairs also have within the
-        // alert, is not added (docs/performance.md, "Contacts that close within a step")
+        // of the circumscribed diameter away), holds the line that corner then meets.
+        // The side's far end, which a few pairs also have within the alert, is not
+        // added (docs/performance.md, "Contacts that close within a step")
         int second = -1;
         for (int c = 0; c < count; ++c)
             if ((keep[c] - on_q).norm() > 1e-9 * (P.radius + Q.radius) && (second < 0 || g[c] < g[second])) second = c;

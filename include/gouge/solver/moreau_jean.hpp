@@ -214,10 +214,8 @@ private:
             w.y += (1.0 - th) * h * old_[body].vy;
             for (std::uint32_t i = 0; i < n; ++i) {
                 ContactManifold m;
-                const double alert =
-                    !swept ? settings_.alert
-                           : pair_alert(solved ? std::max(wall_speed(old_, i, body), wall_speed(sys.motion, i, body))
-                                               : wall_speed(old_, i, body));
+                const double alert = detection_alert(
+                    [&](const std::vector<BodyMotion>& v) { return wall_speed(v, i, body); }, sys.motion, solved);
                 collide(sys.shape[i], predicted_[i], w, alert, m);
                 if (m.count == 0) continue;
                 m.set_bodies(i, body);
@@ -443,6 +441,14 @@ private:
     double pair_alert(double speed) const {
         return settings_.alert + settings_.alert_sweep * settings_.dt * speed;
     }
+    // The alert a pair is detected with: the fixed alert, or the swept alert of its
+    // speed(v) at the step's start (old_), or, when `solved`, of the larger of that
+    // and its speed at `now` (redetection).
+    template <class Speed>
+    double detection_alert(Speed speed, const std::vector<BodyMotion>& now, bool solved) const {
+        if (!(settings_.alert_sweep > 0.0)) return settings_.alert;
+        return pair_alert(solved ? std::max(speed(old_), speed(now)) : speed(old_));
+    }
     // The fastest any point of particle i approaches any point of body j under
     // velocities v: |v_i − v_j| + |ω_i| ρ_i + |ω_j| ρ_j; `image` names the body
     // whose velocity j's image adds (a Lees–Edwards height), or none (max()).
@@ -465,10 +471,8 @@ private:
                            const Vec2& d, std::uint32_t image, bool solved) {
         ContactManifold m;
         const Pose image_j{predicted_[i].x - d, predicted_[j].theta};
-        const double alert =
-            !(settings_.alert_sweep > 0.0) ? settings_.alert
-            : pair_alert(solved ? std::max(pair_speed(old_, i, j, image), pair_speed(sys.motion, i, j, image))
-                                : pair_speed(old_, i, j, image));
+        const double alert = detection_alert(
+            [&](const std::vector<BodyMotion>& v) { return pair_speed(v, i, j, image); }, sys.motion, solved);
         collide(sys.shape[i], predicted_[i], sys.shape[j], image_j, alert, m);
         if (m.count == 0) return;
         m.set_bodies(i, j);
