@@ -17,8 +17,8 @@
 // 4. Separated polygons: the gap is the exact Euclidean distance of the
 //    nearest features (vertex–side or vertex–vertex); they keep both clipped
 //    points when the clipped incident side holds the nearest point, and
-//    otherwise add to the nearest point the clipped end nearest the reference
-//    line when it is within the alert, with the reference side's normal.
+//    otherwise add to the nearest point the clipped ends within the alert, with
+//    the reference side's normal (up to three points).
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -196,19 +196,24 @@ void clip_and_emit(const PolygonFrame<NP>& P, const PolygonFrame<NQ>& Q, int k, 
         }
         const Vec2 dir = d > 0.0 ? Vec2((on_q - on_p) / d) : nref;
         emit(0.5 * (on_p + on_q), d, 0, flip ? dir : Vec2(-dir));
-        // and the clipped end of the incident side nearest the reference line, when
-        // it is within the alert and not the nearest point, with the reference
-        // side's normal. In random draws all such pairs but one in 597 have vertex–vertex
-        // nearest features, whose normal (corner to corner, a median 2.5–8.2° and at
-        // most 22° from the reference normal) turns as one corner slides past the other
-        // onto the reference side: the second point, beside the nearest (at most 0.019
-        // of the circumscribed diameter away), holds the line that corner then meets.
-        // The side's far end, which a few pairs also have within the alert, is not
-        // added (docs/performance.md, "Contacts that close within a step")
-        int second = -1;
-        for (int c = 0; c < count; ++c)
-            if ((keep[c] - on_q).norm() > 1e-9 * (P.radius + Q.radius) && (second < 0 || g[c] < g[second])) second = c;
-        if (second >= 0) emit(keep[second] - 0.5 * g[second] * nref, g[second], 1, n);
+        // and every clipped end of the incident side that is within the alert and not
+        // the nearest point, nearest the reference line first, with the reference side's
+        // normal. In random draws all such pairs but one in 597 have vertex–vertex nearest
+        // features, whose normal (corner to corner, a median 2.5–8.2° and at most 22° from
+        // the reference normal) turns as one corner slides past the other onto the
+        // reference side: the end beside the nearest point (at most 0.019 of the
+        // circumscribed diameter away) holds the line that corner then meets. The far end
+        // is where a grain rocking on that corner lands: without it a pair of squares
+        // turning 0.12 rad a step against each other closed 0.035 d within one step
+        // (docs/performance.md, "Contacts that close within a step").
+        int order[2] = {0, 1};
+        if (count == 2 && g[1] < g[0]) std::swap(order[0], order[1]);
+        std::uint32_t feature = 1;
+        for (int o = 0; o < count; ++o) {
+            const int c = order[o];
+            if ((keep[c] - on_q).norm() > 1e-9 * (P.radius + Q.radius))
+                emit(keep[c] - 0.5 * g[c] * nref, g[c], feature++, n);
+        }
         return;
     }
     if (count == 2) {  // side–side: the ends of the common segment
@@ -229,7 +234,8 @@ void clip_and_emit(const PolygonFrame<NP>& P, const PolygonFrame<NQ>& Q, int k, 
 }  // namespace detail
 
 /// Frames of polygon a (at pa) and polygon b (at pb, the minimum image of b
-/// relative to a) closer than `alert`: 0, 1 (vertex–side) or 2 (side–side).
+/// relative to a) closer than `alert`: 0, 1 (vertex–side), 2 (side–side) or, for a
+/// separated pair whose nearest point is a corner, up to 3 (step 4 above).
 template <int NA, int NB>
 void collide(const RegularPolygon<NA>& a, const Pose& pa, const RegularPolygon<NB>& b, const Pose& pb, double alert,
              ContactManifold& out) {
