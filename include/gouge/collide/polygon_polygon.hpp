@@ -135,6 +135,12 @@ double exact_distance(const PolygonFrame<NP>& P, const PolygonFrame<NQ>& Q, cons
     return best;
 }
 
+/// The feature of a separated pair's nearest point when it is not a clipped end
+/// (the clipped ends are features 0 and 1 in their order along the reference
+/// side, whatever the manifold: an end keeps its warm start as the pair turns
+/// from corner to side).
+inline constexpr std::uint32_t nearest_feature = 2;
+
 /// Contact frames with P the reference polygon (side k, separation s) and Q
 /// incident; `flip` when P is body j. Normals point from j to i.
 template <int NP, int NQ>
@@ -165,10 +171,12 @@ void clip_and_emit(const PolygonFrame<NP>& P, const PolygonFrame<NQ>& Q, int k, 
     double g[2] = {INFINITY, INFINITY};
     int count = 0;
     Vec2 keep[2];
+    std::uint32_t end[2] = {0, 1};  // which clipped end, along the reference side: the point's feature
     for (int c = 0; c < kept; ++c) {
         const double gc = nref.dot(pts[c] - p1);
         if (gc < alert) {
             keep[count] = pts[c];
+            end[count] = static_cast<std::uint32_t>(c);
             g[count++] = gc;
         }
     }
@@ -191,11 +199,11 @@ void clip_and_emit(const PolygonFrame<NP>& P, const PolygonFrame<NQ>& Q, int k, 
         const double d = exact_distance(P, Q, nref, on_p, on_q);
         if (d >= alert) return;
         if (count == 2 && std::min(g[0], g[1]) <= d * (1.0 + 1e-9) + 1e-15) {  // facing sides
-            for (int c = 0; c < 2; ++c) emit(keep[c] - 0.5 * g[c] * nref, g[c], static_cast<std::uint32_t>(c), n);
+            for (int c = 0; c < 2; ++c) emit(keep[c] - 0.5 * g[c] * nref, g[c], end[c], n);
             return;
         }
         const Vec2 dir = d > 0.0 ? Vec2((on_q - on_p) / d) : nref;
-        emit(0.5 * (on_p + on_q), d, 0, flip ? dir : Vec2(-dir));
+        emit(0.5 * (on_p + on_q), d, nearest_feature, flip ? dir : Vec2(-dir));
         // and every clipped end of the incident side that is within the alert and not
         // the nearest point, nearest the reference line first, with the reference side's
         // normal. In random draws all such pairs but one in 597 have vertex–vertex nearest
@@ -208,20 +216,19 @@ void clip_and_emit(const PolygonFrame<NP>& P, const PolygonFrame<NQ>& Q, int k, 
         // (docs/performance.md, "Contacts that close within a step").
         int order[2] = {0, 1};
         if (count == 2 && g[1] < g[0]) std::swap(order[0], order[1]);
-        std::uint32_t feature = 1;
         for (int o = 0; o < count; ++o) {
             const int c = order[o];
             if ((keep[c] - on_q).norm() > 1e-9 * (P.radius + Q.radius))
-                emit(keep[c] - 0.5 * g[c] * nref, g[c], feature++, n);
+                emit(keep[c] - 0.5 * g[c] * nref, g[c], end[c], n);
         }
         return;
     }
     if (count == 2) {  // side–side: the ends of the common segment
-        for (int c = 0; c < 2; ++c) emit(keep[c] - 0.5 * g[c] * nref, g[c], static_cast<std::uint32_t>(c), n);
+        for (int c = 0; c < 2; ++c) emit(keep[c] - 0.5 * g[c] * nref, g[c], end[c], n);
         return;
     }
     if (count == 1) {
-        emit(keep[0] - 0.5 * g[0] * nref, g[0], 0, n);
+        emit(keep[0] - 0.5 * g[0] * nref, g[0], end[0], n);
         return;
     }
     // overlapping but the incident side lies outside the reference side's
