@@ -354,6 +354,7 @@ PYBIND11_MODULE(gouge, m) {
         .def_readwrite("relaxation", &gouge::ShearCellSettings::relaxation)
         .def_readwrite("skip_open", &gouge::ShearCellSettings::skip_open)
         .def_readwrite("check_every", &gouge::ShearCellSettings::check_every)
+        .def_readwrite("overlap_per_step", &gouge::ShearCellSettings::overlap_per_step)
         .def_readwrite("wall_mass", &gouge::ShearCellSettings::wall_mass)
         .def_readwrite("loose_fraction", &gouge::ShearCellSettings::loose_fraction)
         .def_readwrite("compaction_max_steps", &gouge::ShearCellSettings::compaction_max_steps)

@@ -107,6 +107,9 @@ inline void declare_options(CLI::App& app, Options& o) {
            "test the NLGS tolerance on the last two sweeps of every this many, one of each direction (the norms "
            "are summed on those only; 1 or 2: every sweep; ignored by --conjugate-gradient; docs/method.md)",
            1, 64);
+    number(app, "overlap-per-step", c.overlap_per_step,
+           "epsilon: the NLGS also sweeps until no contact's own update raises its normal velocity by epsilon d / h "
+           "or more, a bound per contact on the overlap a step adds (0: off; docs/method.md)", 0.0, 1.0);
     number(app, "wall-mass", c.wall_mass, "mass of the top wall, or of the Lees-Edwards cell's height (0: rho L d)", 0.0, 1e12);
     number(app, "seed", c.seed, "random seed", 0, 9.2e18);
     number(app, "threads", o.threads, "OpenMP threads of the NLGS strip sweep (any count gives the same trajectory)", 1, 64);

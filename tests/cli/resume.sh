@@ -28,7 +28,8 @@ PY
 for args in "--particles 80 --strain 0.04" "--particles 80 --strain 0.04 --mu-r 0.1" \
             "--particles 60 --strain 0.03 --shape polygon --sides 6" \
             "--particles 80 --strain 0.04 --mu-r 0.1 --cell lees-edwards" \
-            "--particles 80 --strain 0.04 --mu-r 0.1 --check-every 8 --skip-open 16"; do
+            "--particles 80 --strain 0.04 --mu-r 0.1 --check-every 8 --skip-open 16" \
+            "--particles 60 --strain 0.03 --shape polygon --sides 6 --overlap-per-step 5e-4"; do
   # shellcheck disable=SC2086
   "$exe" $args --quiet --checkpoint-every 40 --out "$work/a" >/dev/null || { echo "FAIL: $args"; fail=1; }
   # shellcheck disable=SC2086
@@ -87,6 +88,8 @@ refuse "checkpoint was written with --mu-s 0.4, not 0.5" --particles 60 --strain
 refuse "checkpoint was written with --particles 60, not 61" --particles 61 --strain 0.03 --out "$work/c" --resume
 refuse "checkpoint was written with --check-every 1, not 4" --particles 60 --strain 0.03 --check-every 4 \
   --out "$work/c" --resume
+refuse "checkpoint was written with --overlap-per-step 0.0, not 0.001" --particles 60 --strain 0.03 \
+  --overlap-per-step 1e-3 --out "$work/c" --resume
 # an option off its default is refused when the resume leaves it out, or gives another value
 "$exe" --particles 60 --strain 0.03 --quiet --check-every 4 --out "$work/e" --stop-after-steps 20 >/dev/null 2>&1
 refuse "checkpoint was written with --check-every 4, not 1" --particles 60 --strain 0.03 --out "$work/e" --resume

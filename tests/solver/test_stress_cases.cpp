@@ -379,6 +379,45 @@ TEST_CASE("Strip NLGS: the blocks partition the contacts and 1 and 2 threads giv
         CHECK_FALSE(short_cap.first.converged);
         CHECK(short_cap.first.quad == solve_from_state(1, 1, 1e-300, stop - 1).first.quad);
     }
+    // the test per contact (NlgsSettings::normal_jump): the solve goes on past the norms' stop until no
+    // contact's own update moves its normal velocity by the bound, on the sweeps of a solve without a stop
+    // (the test feeds nothing back), in contact order and on the strips, 1 and 2 threads alike
+    for (const bool strips : {false, true}) {
+        auto solve = [&](double bound, double tolerance, int cap, int threads = 1) {
+            auto p = pairs;
+            auto w = walls;
+            auto m = sys.motion;
+            cold_start(p, m);
+            cold_start(w, m);
+            NlgsSettings ns;
+            ns.max_iterations = cap;
+            ns.tolerance = tolerance;
+            ns.normal_jump = bound;
+            const NlgsResult r = strips ? strip_nlgs(sched, threads, std::span<BodyMotion>(m), ns, p, w)
+                                        : nlgs(std::span<BodyMotion>(m), ns, p, w);
+            return std::pair{r, bits(m, p, w)};
+        };
+        const double tol = NlgsSettings{}.tolerance;
+        const auto plain = solve(0.0, tol, 5000);
+        REQUIRE(plain.first.converged);
+        REQUIRE(plain.first.max_normal_jump > 0.0);
+        const double bound = 0.7 * plain.first.max_normal_jump;
+        const auto tight = solve(bound, tol, 5000);
+        INFO((strips ? "strips" : "contact order") << ": the norms stop at " << plain.first.iterations
+             << " sweeps (max dU_n " << plain.first.max_normal_jump << "), the bound " << bound << " at "
+             << tight.first.iterations);
+        REQUIRE(tight.first.converged);
+        CHECK(tight.first.iterations > plain.first.iterations);
+        CHECK(tight.first.max_normal_jump < bound);
+        CHECK(tight.first.quad < tol);
+        const auto untested = solve(0.0, 1e-300, tight.first.iterations);
+        CHECK(untested.second == tight.second);
+        CHECK(untested.first.max_normal_jump == tight.first.max_normal_jump);
+        const auto before = solve(0.0, 1e-300, tight.first.iterations - 1);  // the sweep before: not met
+        const NlgsResult& b = before.first;
+        CHECK_FALSE((b.quad < tol && b.maxm < 16.0 * tol && b.max_normal_jump < bound));
+        if (strips) CHECK(solve(bound, tol, 5000, 2).second == tight.second);
+    }
     // skipping open contacts (NlgsSettings::skip_open), in contact order and on the strips: every sweep
     // updates or skips each row, fewer local solves, the same residual, the same bits on any thread count
     struct Solved {

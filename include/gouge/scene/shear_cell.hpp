@@ -70,6 +70,8 @@ struct ShearCellSettings {
                         ///< default, docs/performance.md, "Skipping open contacts"; the compaction: 0)
     int check_every = NlgsSettings{}.check_every;  ///< the shear's NLGS tests its tolerance on the last two sweeps
                                                    ///< of every this many (solver/nlgs.hpp; the compaction: every sweep)
+    double overlap_per_step = 0.0;  ///< ε > 0: the shear's NLGS also sweeps until no contact's own update raises its
+                                    ///< normal velocity by ε d / h or more (NlgsSettings::normal_jump); 0: off
     double wall_mass = 0.0;          ///< top wall mass (or the Lees–Edwards height's); 0: ρ L d (one layer of grains)
     double loose_fraction = 0.5;     ///< solid fraction of the random placement
     int compaction_max_steps = 20000;  ///< cap on compaction steps
@@ -96,6 +98,7 @@ struct ShearCellSettings {
         require(relaxation > 0.0 && relaxation < 2.0, "shear cell: the relaxation must lie in (0, 2)");
         require(skip_open >= 0 && skip_open <= 4096, "shear cell: skip-open must lie in 0..4096");
         require(check_every >= 1 && check_every <= 64, "shear cell: check-every must lie in 1..64");
+        require(overlap_per_step >= 0.0 && overlap_per_step <= 1.0, "shear cell: overlap-per-step must lie in [0, 1]");
         require(alert_sweep >= 0.0 && alert_sweep <= 100.0, "shear cell: the alert sweep must lie in [0, 100]");
         require(redetect >= 0 && redetect <= 16, "shear cell: redetect must lie in 0..16");
         require(max_strips >= 4 && max_strips <= 64 && max_strips % 4 == 0,
@@ -346,6 +349,7 @@ private:
         st.nlgs.relaxation = s_.relaxation;
         st.nlgs.skip_open = s_.skip_open;
         st.nlgs.check_every = s_.check_every;
+        st.nlgs.normal_jump = s_.overlap_per_step > 0.0 ? s_.overlap_per_step / dt_ : 0.0;  // lengths in d
         return st;
     }
 

@@ -12,6 +12,12 @@
 // caused by its own update, and WR_α = W_α R_α the velocity its impulse produces;
 //   quad = sqrt(Σ|ΔU|² / Σ|WR|²),  maxm = max|ΔU| / sqrt(Σ|WR|² / n).
 // The NLGS stops when quad < tol and maxm < 16 tol, or at the iteration cap.
+// With NlgsSettings::normal_jump = v > 0 it also needs max_α ΔU_n,α < v: no
+// contact's own update raised its normal velocity by v or more, i.e. none was
+// left approaching faster than v beyond its law by the other contacts'
+// updates, so that no single contact drifts into an overlap by h v or more in
+// a step while the norms over all contacts are met (an absolute test per
+// contact; the shear cell's ShearCellSettings::overlap_per_step sets v = ε d / h).
 // With NlgsSettings::check_every = k > 2 (LMGC90 tests convergence once per
 // block of gs_it1 iterations too) the norms are summed and the test made only
 // on the last two sweeps of every k (one forward, one backward), on a full
@@ -68,6 +74,7 @@ struct NlgsResult {
     bool converged = false;   ///< tolerance reached before the cap
     double quad = 0.0;        ///< last quad norm
     double maxm = 0.0;        ///< last maxm norm
+    double max_normal_jump = 0.0;  ///< last tested sweep's max(ΔU_n, 0) over the contacts (NlgsSettings::normal_jump)
     std::size_t updates = 0;  ///< local solves made (contacts × iterations, less the skipped)
     std::size_t skipped = 0;  ///< local solves not made: open contacts sitting out (NlgsSettings::skip_open)
     std::size_t last_sweep_skipped = 0;  ///< of which in the last sweep (0 whenever converged)
@@ -79,6 +86,7 @@ namespace detail {
 struct NormSums {
     bool measured = true;  ///< whether this sweep sums the norms at all (NlgsSettings::check_every)
     double dU2 = 0.0, WR2 = 0.0, max_dU2 = 0.0;
+    double max_dUn = 0.0;     ///< max(ΔU_n, 0): the largest rise of a contact's normal velocity at its own update
     std::size_t count = 0;    ///< rows of the sweep, skipped or not
     std::size_t skipped = 0;  ///< of which sat out (open, NlgsSettings::skip_open)
 
@@ -87,6 +95,7 @@ struct NormSums {
         dU2 += o.dU2;
         WR2 += o.WR2;
         max_dU2 = std::max(max_dU2, o.max_dU2);
+        max_dUn = std::max(max_dUn, o.max_dUn);
         count += o.count;
         skipped += o.skipped;
     }
@@ -185,6 +194,7 @@ template <ContactLaw L, RelaxationPolicy X>
             }
             dU2 += wdr * wdr;  // the jump of U the exact update causes
             WR2 += wr * wr;    // the velocity its impulse produces
+            if (q == 0) sums.max_dUn = std::max(sums.max_dUn, wdr);  // > 0: it was approaching, beyond its law
         }
         sums.dU2 += dU2;
         sums.WR2 += WR2;
@@ -333,7 +343,9 @@ inline bool converged_norms(const NormSums& sums, NlgsResult& res, const NlgsSet
     } else {  // no impulse anywhere: converged iff nothing changed
         res.quad = res.maxm = sums.dU2 > 0.0 ? INFINITY : 0.0;
     }
-    return res.quad < s.tolerance && res.maxm < 16.0 * s.tolerance;
+    res.max_normal_jump = sums.max_dUn;
+    return res.quad < s.tolerance && res.maxm < 16.0 * s.tolerance &&
+           (s.normal_jump <= 0.0 || sums.max_dUn < s.normal_jump);
 }
 
 }  // namespace detail

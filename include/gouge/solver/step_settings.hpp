@@ -19,6 +19,8 @@ struct NlgsSettings {
     int check_every = 1;  ///< k: the norms are summed and the tolerance tested on the last two sweeps of every k (and on
                           ///< the full sweeps that skipping asks for, and the last one the cap allows; 1 or 2:
                           ///< every sweep; nlgs.hpp, docs/method.md; ignored by NNCG)
+    double normal_jump = 0.0;  ///< > 0: a tested sweep also ends the solve only if no contact's own update raised its
+                               ///< normal velocity by this much or more (velocity units; nlgs.hpp); 0: off
 };
 
 /// β, the share of an overlap the gap term β g/h corrects in one step: the
@@ -60,6 +62,7 @@ struct StepSettings {
         require(nlgs.relaxation > 0.0 && nlgs.relaxation < 2.0, "step: the relaxation must lie in (0, 2)");
         require(nlgs.skip_open >= 0 && nlgs.skip_open <= 4096, "step: skip-open must lie in 0..4096");
         require(nlgs.check_every >= 1 && nlgs.check_every <= 64, "step: check-every must lie in 1..64");
+        require(nlgs.normal_jump >= 0.0 && std::isfinite(nlgs.normal_jump), "step: the normal jump bound must be >= 0");
         require(threads >= 1 && threads <= 256, "step: threads must lie in 1..256");
         require(max_strips >= 4 && max_strips <= 64 && max_strips % 4 == 0,
                 "step: max-strips must be a multiple of 4 in 4..64");
