@@ -216,4 +216,33 @@ TEST_CASE("Shear cell settings: invalid values are refused with a sentence", "[s
     StepSettings st;
     st.nlgs.check_every = 65;
     CHECK_THROWS_WITH(st.validate(), Catch::Contains("check-every"));
+    s = ShearCellSettings{};
+    s.overlap_per_step = -1e-4;
+    CHECK_THROWS_WITH(s.validate(), Catch::Contains("overlap-per-step"));
+    st = StepSettings{};
+    st.nlgs.normal_jump = -1.0;
+    CHECK_THROWS_WITH(st.validate(), Catch::Contains("normal jump"));
+}
+
+TEST_CASE("Shear cell settings reach the shear's step: the fixed alert turns redetection off, the test per contact", "[scene]") {
+    auto shear_step = [](double alert_sweep, int redetect, double overlap_per_step) {
+        ShearCellSettings s;
+        s.particles = 40;
+        s.alert_sweep = alert_sweep;
+        s.redetect = redetect;
+        s.overlap_per_step = overlap_per_step;
+        ShearCell<Disk, Coulomb> cell(s, Coulomb(0.4));
+        cell.compact();
+        cell.start_shear();
+        return std::pair{cell.stepper().settings(), cell.dt()};
+    };
+    const auto [defaults, h] = shear_step(1.0, 2, 0.0);
+    CHECK(defaults.alert_sweep == 1.0);
+    CHECK(defaults.redetect == 2);
+    CHECK(defaults.nlgs.normal_jump == 0.0);
+    const auto fixed = shear_step(0.0, 2, 0.0).first;  // redetection needs a swept alert: passed on as 0
+    CHECK(fixed.alert_sweep == 0.0);
+    CHECK(fixed.redetect == 0);
+    const auto per_contact = shear_step(1.0, 2, 5e-4).first;  // ε d / h, lengths in d
+    CHECK(per_contact.nlgs.normal_jump == Approx(5e-4 / h).epsilon(1e-12));
 }
