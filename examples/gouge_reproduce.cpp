@@ -275,11 +275,17 @@ struct Entry {
 };
 Entry value_of(const nlohmann::json& j, const std::vector<std::string>& path) {
     const nlohmann::json* p = &j;
+    const nlohmann::json* parent = &j;
     for (const auto& k : path) {
         if (!p->is_object() || !p->contains(k)) return {};
+        parent = p;
         p = &(*p)[k];
     }
-    if (p->is_number()) return {p->get<double>(), NAN, NAN};
+    if (p->is_number()) {  // a number, with its standard error beside it as NAME_sem (the PDF's α and β)
+        const std::string sem = path.back() + "_sem";
+        const bool has_sem = parent->contains(sem) && (*parent)[sem].is_number();
+        return {p->get<double>(), NAN, has_sem ? (*parent)[sem].get<double>() : NAN};
+    }
     auto number = [&](const char* k) { return p->contains(k) && (*p)[k].is_number() ? (*p)[k].get<double>() : NAN; };
     if (p->is_object()) return {number("mean"), number("std"), number("sem")};
     return {};

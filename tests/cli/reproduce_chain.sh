@@ -42,7 +42,12 @@ assert len(rows) == 3, rows
 for r in rows:
     for k in ("q_over_p", "solid_fraction", "a_c", "a_n", "a_t", "harmonic_q_over_p"):
         assert math.isfinite(float(r[k])), (k, r[k])
-assert len(list(csv.DictReader(open(os.path.join(out, "results.csv"))))) == 3
+results = list(csv.DictReader(open(os.path.join(out, "results.csv"))))
+assert len(results) == 3
+for r in results:  # the PDF's exponents carry the run's own block-averaged errors
+    pdf = json.load(open(os.path.join(out, "cases", r["case"], "summary.json")))["pdf"]
+    for k in ("alpha", "beta"):
+        assert math.isclose(float(r[k + "_sem"]), pdf[k + "_sem"], rel_tol=1e-9), (r["case"], k, r[k + "_sem"])
 s = json.load(open(os.path.join(out, "cases", "polygons_ns08_seed1", "summary.json")))
 for k in ("a_c", "a_n", "a_t", "harmonic_q_over_p"):
     assert math.isfinite(s["anisotropy"][k]["mean"]), k
