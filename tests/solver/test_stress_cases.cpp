@@ -330,20 +330,29 @@ TEST_CASE("Strip NLGS: the blocks partition the contacts and 1 and 2 threads giv
     // the sweeps are those of the every-sweep test (the norms feed nothing back), so the bits and the norms of
     // the stopping sweep are those of as many sweeps made without a stop; the stop is the first tested sweep
     // that meets the tolerance, not before the every-sweep test's; the cap's sweep is tested; any thread count
+    // a solve from the step's state with its impulses taken out (a cold start: hundreds of sweeps on either
+    // sweep order), in contact order or on the strips; its result and the bits it ends with
+    auto solve_cold = [&](const NlgsSettings& ns, bool on_strips, int threads) {
+        auto p = pairs;
+        auto w = walls;
+        auto m = sys.motion;
+        cold_start(p, m);
+        cold_start(w, m);
+        const NlgsResult r = on_strips ? strip_nlgs(sched, threads, std::span<BodyMotion>(m), ns, p, w)
+                                       : nlgs(std::span<BodyMotion>(m), ns, p, w);
+        return std::pair{r, bits(m, p, w)};
+    };
+    auto capped = [](int cap, double tolerance) {  // the NLGS settings of a cap and a tolerance
+        NlgsSettings ns;
+        ns.max_iterations = cap;
+        ns.tolerance = tolerance;
+        return ns;
+    };
     for (const bool strips : {false, true}) {
         auto solve_from_state = [&](int check_every, int threads, double tolerance, int cap) {
-            auto p = pairs;
-            auto w = walls;
-            auto m = sys.motion;
-            cold_start(p, m);  // a solve of hundreds of sweeps on either sweep order
-            cold_start(w, m);
-            NlgsSettings ns;
-            ns.max_iterations = cap;
-            ns.tolerance = tolerance;
+            NlgsSettings ns = capped(cap, tolerance);
             ns.check_every = check_every;
-            const NlgsResult r = strips ? strip_nlgs(sched, threads, std::span<BodyMotion>(m), ns, p, w)
-                                        : nlgs(std::span<BodyMotion>(m), ns, p, w);
-            return std::pair{r, bits(m, p, w)};
+            return solve_cold(ns, strips, threads);
         };
         const double tol = NlgsSettings{}.tolerance;
         auto met = [&](const NlgsResult& r) { return r.quad < tol && r.maxm < 16.0 * tol; };
@@ -384,18 +393,9 @@ TEST_CASE("Strip NLGS: the blocks partition the contacts and 1 and 2 threads giv
     // (the test feeds nothing back), in contact order and on the strips, 1 and 2 threads alike
     for (const bool strips : {false, true}) {
         auto solve = [&](double bound, double tolerance, int cap, int threads = 1) {
-            auto p = pairs;
-            auto w = walls;
-            auto m = sys.motion;
-            cold_start(p, m);
-            cold_start(w, m);
-            NlgsSettings ns;
-            ns.max_iterations = cap;
-            ns.tolerance = tolerance;
+            NlgsSettings ns = capped(cap, tolerance);
             ns.normal_jump = bound;
-            const NlgsResult r = strips ? strip_nlgs(sched, threads, std::span<BodyMotion>(m), ns, p, w)
-                                        : nlgs(std::span<BodyMotion>(m), ns, p, w);
-            return std::pair{r, bits(m, p, w)};
+            return solve_cold(ns, strips, threads);
         };
         const double tol = NlgsSettings{}.tolerance;
         const auto plain = solve(0.0, tol, 5000);
