@@ -225,7 +225,8 @@ TEST_CASE("Shear cell settings: invalid values are refused with a sentence", "[s
 }
 
 TEST_CASE("Shear cell settings reach the shear's step: the fixed alert turns redetection off, the test per contact", "[scene]") {
-    auto shear_step = [](double alert_sweep, int redetect, double overlap_per_step) {
+    std::vector<Pose> packing;  // the compaction's, the same bits whatever the shear's settings
+    auto shear_step = [&packing](double alert_sweep, int redetect, double overlap_per_step) {
         ShearCellSettings s;
         s.particles = 40;
         s.alert_sweep = alert_sweep;
@@ -233,6 +234,13 @@ TEST_CASE("Shear cell settings reach the shear's step: the fixed alert turns red
         s.overlap_per_step = overlap_per_step;
         ShearCell<Disk, Coulomb> cell(s, Coulomb(0.4));
         cell.compact();
+        const auto& pose = cell.system().pose;
+        if (packing.empty()) packing = pose;
+        for (std::size_t b = 0; b < pose.size(); ++b) {
+            REQUIRE(pose[b].x.x() == packing[b].x.x());
+            REQUIRE(pose[b].x.y() == packing[b].x.y());
+            REQUIRE(pose[b].theta == packing[b].theta);
+        }
         cell.start_shear();
         return std::pair{cell.stepper().settings(), cell.dt()};
     };
@@ -243,6 +251,6 @@ TEST_CASE("Shear cell settings reach the shear's step: the fixed alert turns red
     const auto fixed = shear_step(0.0, 2, 0.0).first;  // redetection needs a swept alert: passed on as 0
     CHECK(fixed.alert_sweep == 0.0);
     CHECK(fixed.redetect == 0);
-    const auto per_contact = shear_step(1.0, 2, 5e-4).first;  // ε d / h, lengths in d
-    CHECK(per_contact.nlgs.normal_jump == Approx(5e-4 / h).epsilon(1e-12));
+    const auto per_contact = shear_step(1.0, 2, 1e-5).first;  // ε d / h, lengths in d; one that would bind
+    CHECK(per_contact.nlgs.normal_jump == Approx(1e-5 / h).epsilon(1e-12));
 }

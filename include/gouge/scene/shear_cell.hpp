@@ -71,7 +71,8 @@ struct ShearCellSettings {
     int check_every = NlgsSettings{}.check_every;  ///< the shear's NLGS tests its tolerance on the last two sweeps
                                                    ///< of every this many (solver/nlgs.hpp; the compaction: every sweep)
     double overlap_per_step = 0.0;  ///< ε > 0: the shear's NLGS also sweeps until no contact's own update raises its
-                                    ///< normal velocity by ε d / h or more (NlgsSettings::normal_jump); 0: off
+                                    ///< normal velocity by ε d / h or more (NlgsSettings::normal_jump); 0: off;
+                                    ///< the compaction: off
     double wall_mass = 0.0;          ///< top wall mass (or the Lees–Edwards height's); 0: ρ L d (one layer of grains)
     double loose_fraction = 0.5;     ///< solid fraction of the random placement
     int compaction_max_steps = 20000;  ///< cap on compaction steps
@@ -179,6 +180,7 @@ public:
         st.nlgs.check_every = 1;   // or its convergence test
         st.alert_sweep = 0.0;      // or its swept alert
         st.redetect = 0;
+        st.nlgs.normal_jump = 0.0;  // or its test per contact
         MoreauJean<S, Coulomb, RoughWall> stepper(Coulomb(0.0), RoughWall{}, st);
         const double v_cap = 0.25 * st.alert / st.dt;
         double window_sum = 0.0, previous_mean = -1.0;
