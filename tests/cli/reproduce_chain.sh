@@ -48,6 +48,13 @@ for r in results:  # the PDF's exponents carry the run's own block-averaged erro
     pdf = json.load(open(os.path.join(out, "cases", r["case"], "summary.json")))["pdf"]
     for k in ("alpha", "beta"):
         assert math.isclose(float(r[k + "_sem"]), pdf[k + "_sem"], rel_tol=1e-9), (r["case"], k, r[k + "_sem"])
+for r in rows:  # and in points.csv, a one-seed point's are its run's, the bulk's too (nan where the fit had none)
+    name = ("disks_mur" + r["mu_r"] if r["set"] == "disks" else f"polygons_ns{int(r['sides']):02d}") + "_seed1"
+    s = json.load(open(os.path.join(out, "cases", name, "summary.json")))
+    for prefix, pdf in (("", s["pdf"]), ("bulk_", s["bulk"]["pdf"])):
+        for k in ("alpha_sem", "beta_sem"):
+            want, got = pdf[k], float(r[prefix + k])
+            assert (math.isnan(got) if want is None else math.isclose(got, want, rel_tol=1e-9)), (name, prefix + k, got, want)
 s = json.load(open(os.path.join(out, "cases", "polygons_ns08_seed1", "summary.json")))
 for k in ("a_c", "a_n", "a_t", "harmonic_q_over_p"):
     assert math.isfinite(s["anisotropy"][k]["mean"]), k
