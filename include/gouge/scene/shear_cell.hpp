@@ -169,18 +169,14 @@ public:
     /// preparation). Returns the steps made.
     int compact(const std::function<void(int, double)>& progress = {},
                 const std::function<bool()>& keep_going = {}) {
-        StepSettings st = step_settings();
+        // the shared settings only: the same packing whatever the shear's relaxation, skipping,
+        // convergence test, swept alert, redetection or test per contact (their plain defaults)
+        StepSettings st = shared_step_settings();
         st.threads = 1;
         st.overlap_correction = 1.0;  // overlaps of the loose packing pushed apart at once
         st.alert = std::max(5.0 * s_.alert, 0.2);  // the wall falls a quarter of it per step
         st.dt = compaction_dt * std::sqrt(s_.density / s_.pressure);  // independent of the shear's h
         st.nlgs.tolerance = s_.compaction_tolerance > 0.0 ? s_.compaction_tolerance : s_.tolerance;
-        st.nlgs.relaxation = 1.0;  // the same packing whatever the shear's relaxation
-        st.nlgs.skip_open = 0;     // and whatever its skipping
-        st.nlgs.check_every = 1;   // or its convergence test
-        st.alert_sweep = 0.0;      // or its swept alert
-        st.redetect = 0;
-        st.nlgs.normal_jump = 0.0;  // or its test per contact
         MoreauJean<S, Coulomb, RoughWall> stepper(Coulomb(0.0), RoughWall{}, st);
         const double v_cap = 0.25 * st.alert / st.dt;
         double window_sum = 0.0, previous_mean = -1.0;
@@ -335,7 +331,9 @@ private:
         for (const auto& sh : sys_.shape) h = fnv1a(&sh.radius, sizeof sh.radius, h);
         return h;
     }
-    StepSettings step_settings() const {
+    // The settings the compaction starts from too; the shear's own options keep their
+    // StepSettings defaults here.
+    StepSettings shared_step_settings() const {
         StepSettings st;
         st.dt = dt_;
         st.theta = s_.theta;
@@ -343,11 +341,16 @@ private:
         st.threads = s_.threads;
         st.max_strips = s_.max_strips;
         st.alert = s_.alert;
-        st.alert_sweep = s_.alert_sweep;
-        st.redetect = s_.alert_sweep > 0.0 ? s_.redetect : 0;  // the fixed alert finds nothing new
         st.nlgs.tolerance = s_.tolerance;
         st.nlgs.max_iterations = s_.max_iterations;
         st.nlgs.conjugate_gradient = s_.conjugate_gradient;
+        return st;
+    }
+    // The shear's: the shared settings and the shear's own options.
+    StepSettings step_settings() const {
+        StepSettings st = shared_step_settings();
+        st.alert_sweep = s_.alert_sweep;
+        st.redetect = s_.alert_sweep > 0.0 ? s_.redetect : 0;  // the fixed alert finds nothing new
         st.nlgs.relaxation = s_.relaxation;
         st.nlgs.skip_open = s_.skip_open;
         st.nlgs.check_every = s_.check_every;
