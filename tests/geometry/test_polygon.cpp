@@ -173,16 +173,16 @@ TEST_CASE("Regular polygons with many sides approach the disk", "[shape][polygon
     }
 }
 
-TEST_CASE("Separated polygons whose nearest point is a corner near a side get a second point", "[collide][polygon]") {
+TEST_CASE("Separated polygons whose nearest point is a corner near a side get the clipped ends too", "[collide][polygon]") {
     // A corner near the other square's side: the nearest point is not a clipped
     // end of the incident side, so the gap is the exact distance d; the incident
-    // side's clipped end nearest the reference line, within the alert, is a
-    // second point with the reference side's normal (its gap to the line, ≥ d).
+    // side's clipped ends within the alert are further points with the reference
+    // side's normal (their gaps to the line, ≥ d), the one nearest the line first.
     std::mt19937_64 rng(11);
     std::uniform_real_distribution<double> u(0.0, 1.0);
     const RegularPolygon<4> a{0.5}, b{0.5};
     const double alert = 0.1;
-    int second = 0, vertex_vertex = 0;
+    int second = 0, third = 0, vertex_vertex = 0;
     for (int t = 0; t < 20000; ++t) {
         const double dir = 2 * std::numbers::pi * u(rng), dist = 0.72 + 0.35 * u(rng);
         const Pose pa{{0, 0}, 2 * std::numbers::pi * u(rng)};
@@ -190,27 +190,69 @@ TEST_CASE("Separated polygons whose nearest point is a corner near a side get a 
         ContactManifold m;
         collide(a, pa, b, pb, alert, m);
         const double d = bg::distance(to_boost(a, pa), to_boost(b, pb));
-        if (m.count != 2 || d <= 0.0) continue;
-        const auto& near = m.point[0].gap <= m.point[1].gap ? m.point[0] : m.point[1];
-        const auto& far = m.point[0].gap <= m.point[1].gap ? m.point[1] : m.point[0];
-        // facing sides (both clipped ends, one normal) were two points before; the
-        // nearest point with the exact distance's own normal and a clipped end are the new pair
+        if (m.count < 2 || d <= 0.0) continue;
+        // facing sides (both clipped ends, one normal) are not these pairs
         if ((m.point[0].normal - m.point[1].normal).norm() < 1e-9) continue;
         ++second;
+        third += m.count == 3;
         INFO("trial " << t);
-        CHECK(near.gap == Approx(d).epsilon(1e-9));
-        CHECK(far.gap < alert);
-        CHECK(far.gap >= near.gap);
-        CHECK((far.lever_i - near.lever_i).norm() > 1e-6);
+        const auto& nearest = m.point[0];
+        CHECK(nearest.gap == Approx(d).epsilon(1e-9));
+        for (int k = 1; k < m.count; ++k) {
+            CHECK(m.point[k].gap < alert);
+            CHECK(m.point[k].gap >= nearest.gap);
+            CHECK(m.point[k].gap >= m.point[k - 1].gap - 1e-15);  // the end nearest the line first
+            CHECK((m.point[k].lever_i - nearest.lever_i).norm() > 1e-6);
+            CHECK((m.point[k].normal - m.point[1].normal).norm() < 1e-12);  // the reference side's
+        }
         // the nearest features are corner and corner: the gap's normal is no side's normal
         bool side_normal = false;
         for (int k = 0; k < 4; ++k)
             for (const Pose* p : {&pa, &pb})
-                side_normal |= std::abs(std::abs(RegularPolygon<4>::side_normal(*p, k).dot(near.normal)) - 1.0) < 1e-9;
+                side_normal |= std::abs(std::abs(RegularPolygon<4>::side_normal(*p, k).dot(nearest.normal)) - 1.0) < 1e-9;
         vertex_vertex += side_normal ? 0 : 1;
     }
     CHECK(second > 20);  // 70 of these 20000 draws
+    CHECK(third > 0);
+    CHECK(third < second);
     CHECK(vertex_vertex >= second - 1);  // all of them here; 596 of 597 in 200 000 draws at this alert
+}
+
+TEST_CASE("A square rocking on a corner of another keeps the corner it lands on", "[collide][polygon]") {
+    // Two squares of a sheared packing (1000 squares, Lees–Edwards, seed 2, at
+    // the end of step 4876), touching corner to corner 6e-4 apart and turning
+    // 0.49 rad per unit time against each other: b rocks on its corner, and its
+    // other corner on that side is 0.056 from a's side, where it lands two steps
+    // later. Without that corner as a point, the pair closed 0.035 within a step.
+    const RegularPolygon<4> a{0.399451105}, b{0.37593139};
+    const Pose pa{{0.77861604, 14.0903693}, 5.88313133}, pb{{0.95231084, 13.5400945}, 5.77849631};
+    const BPolygon A = to_boost(a, pa), B = to_boost(b, pb);
+    const double d = bg::distance(A, B);
+    REQUIRE(d == Approx(6e-4).margin(1e-4));
+    double landing = INFINITY;  // b's corner nearest a's side line, other than the touching one
+    Vec2 corner(0.0, 0.0);
+    const Vec2 n = RegularPolygon<4>::side_normal(pa, RegularPolygon<4>::side_facing(pa, pb.x - pa.x));
+    for (int k = 0; k < 4; ++k) {
+        const Vec2 v = b.vertex(pb, k);
+        const double g = bg::distance(BPoint(v.x(), v.y()), A);
+        if (g > 10 * d && g < landing) {
+            landing = g;
+            corner = v;
+        }
+    }
+    REQUIRE(landing == Approx(0.056).margin(0.001));
+    ContactManifold m;
+    collide(a, pa, b, pb, 0.08, m);  // the pair's swept alert at that step is about 0.09
+    REQUIRE(m.count == 3);
+    CHECK(m.point[0].gap == Approx(d).epsilon(1e-9));
+    const ContactFrame& far = m.point[2];
+    const Vec2 c = pa.x + far.lever_i, on_b = c - 0.5 * far.gap * far.normal;
+    CHECK((on_b - corner).norm() < 1e-9);  // the landing corner itself
+    CHECK(far.gap == Approx(landing).epsilon(1e-9));  // its distance to a's side
+    CHECK(std::abs(std::abs(far.normal.dot(n)) - 1.0) < 1e-12);  // along a's side normal
+    ContactManifold nearer;
+    collide(a, pa, b, pb, 0.05, nearer);  // the corner beyond the alert: two points
+    CHECK(nearer.count == 2);
 }
 
 TEST_CASE("Polygon against a wall: one vertex or a resting side's two", "[collide][polygon]") {

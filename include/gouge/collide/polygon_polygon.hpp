@@ -17,8 +17,8 @@
 // 4. Separated polygons: the gap is the exact Euclidean distance of the
 //    nearest features (vertex–side or vertex–vertex); they keep both clipped
 //    points when the clipped incident side holds the nearest point, and
-//    otherwise add to the nearest point the clipped end nearest the reference
-//    line when it is within the alert, with the reference side's normal.
+//    otherwise add to the nearest point the clipped ends within the alert, with
+//    the reference side's normal (up to three points).
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -135,6 +135,12 @@ double exact_distance(const PolygonFrame<NP>& P, const PolygonFrame<NQ>& Q, cons
     return best;
 }
 
+/// The feature of a separated pair's nearest point when it is not a clipped end
+/// (the clipped ends are features 0 and 1 in their order along the reference
+/// side, whatever the manifold: an end keeps its warm start as the pair turns
+/// from corner to side).
+inline constexpr std::uint32_t nearest_feature = 2;
+
 /// Contact frames with P the reference polygon (side k, separation s) and Q
 /// incident; `flip` when P is body j. Normals point from j to i.
 template <int NP, int NQ>
@@ -165,10 +171,12 @@ void clip_and_emit(const PolygonFrame<NP>& P, const PolygonFrame<NQ>& Q, int k, 
     double g[2] = {INFINITY, INFINITY};
     int count = 0;
     Vec2 keep[2];
+    std::uint32_t end[2] = {0, 1};  // which clipped end, along the reference side: the point's feature
     for (int c = 0; c < kept; ++c) {
         const double gc = nref.dot(pts[c] - p1);
         if (gc < alert) {
             keep[count] = pts[c];
+            end[count] = static_cast<std::uint32_t>(c);
             g[count++] = gc;
         }
     }
@@ -191,32 +199,36 @@ void clip_and_emit(const PolygonFrame<NP>& P, const PolygonFrame<NQ>& Q, int k, 
         const double d = exact_distance(P, Q, nref, on_p, on_q);
         if (d >= alert) return;
         if (count == 2 && std::min(g[0], g[1]) <= d * (1.0 + 1e-9) + 1e-15) {  // facing sides
-            for (int c = 0; c < 2; ++c) emit(keep[c] - 0.5 * g[c] * nref, g[c], static_cast<std::uint32_t>(c), n);
+            for (int c = 0; c < 2; ++c) emit(keep[c] - 0.5 * g[c] * nref, g[c], end[c], n);
             return;
         }
         const Vec2 dir = d > 0.0 ? Vec2((on_q - on_p) / d) : nref;
-        emit(0.5 * (on_p + on_q), d, 0, flip ? dir : Vec2(-dir));
-        // and the clipped end of the incident side nearest the reference line, when
-        // it is within the alert and not the nearest point, with the reference
-        // side's normal. In random draws all such pairs but one in 597 have vertex–vertex
-        // nearest features, whose normal (corner to corner, a median 2.5–8.2° and at
-        // most 22° from the reference normal) turns as one corner slides past the other
-        // onto the reference side: the second point, beside the nearest (at most 0.019
-        // of the circumscribed diameter away), holds the line that corner then meets.
-        // The side's far end, which a few pairs also have within the alert, is not
-        // added (docs/performance.md, "Contacts that close within a step")
-        int second = -1;
-        for (int c = 0; c < count; ++c)
-            if ((keep[c] - on_q).norm() > 1e-9 * (P.radius + Q.radius) && (second < 0 || g[c] < g[second])) second = c;
-        if (second >= 0) emit(keep[second] - 0.5 * g[second] * nref, g[second], 1, n);
+        emit(0.5 * (on_p + on_q), d, nearest_feature, flip ? dir : Vec2(-dir));
+        // and every clipped end of the incident side that is within the alert and not
+        // the nearest point, nearest the reference line first, with the reference side's
+        // normal. In random draws all such pairs but one in 597 have vertex–vertex nearest
+        // features, whose normal (corner to corner, a median 2.5–8.2° and at most 22° from
+        // the reference normal) turns as one corner slides past the other onto the
+        // reference side: the end beside the nearest point (at most 0.019 of the
+        // circumscribed diameter away) holds the line that corner then meets. The far end
+        // is where a grain rocking on that corner lands: without it a pair of squares
+        // turning 0.12 rad a step against each other closed 0.035 d within one step
+        // (docs/performance.md, "Contacts that close within a step").
+        int order[2] = {0, 1};
+        if (count == 2 && g[1] < g[0]) std::swap(order[0], order[1]);
+        for (int o = 0; o < count; ++o) {
+            const int c = order[o];
+            if ((keep[c] - on_q).norm() > 1e-9 * (P.radius + Q.radius))
+                emit(keep[c] - 0.5 * g[c] * nref, g[c], end[c], n);
+        }
         return;
     }
     if (count == 2) {  // side–side: the ends of the common segment
-        for (int c = 0; c < 2; ++c) emit(keep[c] - 0.5 * g[c] * nref, g[c], static_cast<std::uint32_t>(c), n);
+        for (int c = 0; c < 2; ++c) emit(keep[c] - 0.5 * g[c] * nref, g[c], end[c], n);
         return;
     }
     if (count == 1) {
-        emit(keep[0] - 0.5 * g[0] * nref, g[0], 0, n);
+        emit(keep[0] - 0.5 * g[0] * nref, g[0], end[0], n);
         return;
     }
     // overlapping but the incident side lies outside the reference side's
@@ -229,7 +241,8 @@ void clip_and_emit(const PolygonFrame<NP>& P, const PolygonFrame<NQ>& Q, int k, 
 }  // namespace detail
 
 /// Frames of polygon a (at pa) and polygon b (at pb, the minimum image of b
-/// relative to a) closer than `alert`: 0, 1 (vertex–side) or 2 (side–side).
+/// relative to a) closer than `alert`: 0, 1 (vertex–side), 2 (side–side) or, for a
+/// separated pair whose nearest point is a corner, up to 3 (step 4 above).
 template <int NA, int NB>
 void collide(const RegularPolygon<NA>& a, const Pose& pa, const RegularPolygon<NB>& b, const Pose& pb, double alert,
              ContactManifold& out) {

@@ -278,8 +278,8 @@ private:
             for (auto& r : images_.rows) add_height_mass(r, sys.motion[le->body]);
         rep.pair_contacts = pairs_.size() + images_.size();
         rep.wall_contacts = walls_.size();
-        for (const auto& m : pairs_.manifolds) rep.side_side_pairs += m.count == 2;
-        for (const auto& m : images_.manifolds) rep.side_side_pairs += m.count == 2;
+        for (const auto& m : pairs_.manifolds) rep.side_side_pairs += m.count >= 2;
+        for (const auto& m : images_.manifolds) rep.side_side_pairs += m.count >= 2;
         for (double g : pairs_.gap) rep.max_overlap = std::max(rep.max_overlap, -g);
         for (double g : walls_.gap) rep.max_overlap = std::max(rep.max_overlap, -g);
         for (double g : images_.gap) rep.max_overlap = std::max(rep.max_overlap, -g);

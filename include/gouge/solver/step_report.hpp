@@ -46,7 +46,7 @@ struct StepReport {
     double natural_map_error_walls = 0.0;  ///< the same over the wall contacts alone
     std::size_t pair_contacts = 0;     ///< particle–particle contact points
     std::size_t wall_contacts = 0;     ///< particle–wall contact points
-    std::size_t side_side_pairs = 0;   ///< particle pairs in contact by two points (polygon sides)
+    std::size_t side_side_pairs = 0;   ///< particle pairs in contact by two points or more (polygon sides)
     std::size_t active_contacts = 0;   ///< contact points with r_n > 0
     std::size_t persistent_contacts = 0;  ///< warm-started from the previous step
     double max_overlap = 0.0;          ///< max(−g) at the predicted configuration
