@@ -30,6 +30,7 @@ struct Options {
     bool resume = false;
     gouge::GuardSettings guard;
     gouge::ForcePdfFitSettings pdf;
+    double overlap_per_step = 0.0;  // --overlap-per-step; left out: the shape's default (finish_options)
     double bulk_margin = 3.0;  // d: the bulk window leaves out this much along each wall
     int profile_classes = 0;   // height classes of profiles.csv; 0: about one per d
     std::string out = "gouge-shear-out";
@@ -107,9 +108,10 @@ inline void declare_options(CLI::App& app, Options& o) {
            "test the NLGS tolerance on the last two sweeps of every this many, one of each direction (the norms "
            "are summed on those only; 1 or 2: every sweep; ignored by --conjugate-gradient; docs/method.md)",
            1, 64);
-    number(app, "overlap-per-step", c.overlap_per_step,
+    number(app, "overlap-per-step", o.overlap_per_step,
            "epsilon: the NLGS also sweeps until no contact's own update raises its normal velocity by epsilon d / h "
-           "or more, a bound per contact on the overlap a step adds (0: off; docs/method.md)", 0.0, 1.0);
+           "or more, a bound per contact on the overlap a step adds (0: off; docs/method.md)", 0.0, 1.0)
+        ->default_str(fmt::format("{} for polygons, 0 for disks", gouge::polygon_overlap_per_step));
     number(app, "wall-mass", c.wall_mass, "mass of the top wall, or of the Lees-Edwards cell's height (0: rho L d)", 0.0, 1e12);
     number(app, "seed", c.seed, "random seed", 0, 9.2e18);
     number(app, "threads", o.threads, "OpenMP threads of the NLGS strip sweep (any count gives the same trajectory)", 1, 64);
@@ -182,6 +184,11 @@ inline void finish_options(CLI::App& app, Options& o) {
         c.redetect = 0;
         app.get_option("--redetect")->default_str("0");  // and config.toml says so
     }
+    if (app.count("--overlap-per-step") == 0) {  // the shape's default, and config.toml says which
+        o.overlap_per_step = o.shape == "polygon" ? gouge::polygon_overlap_per_step : 0.0;
+        app.get_option("--overlap-per-step")->default_str(fmt::format("{}", o.overlap_per_step));
+    }
+    c.overlap_per_step = o.overlap_per_step;
     c.validate();
     // config.toml holds what this run used, and nothing that a rerun from it would refuse
     if (o.shape != "polygon") app.get_option("--sides")->configurable(false);

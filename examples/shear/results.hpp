@@ -199,7 +199,7 @@ nlohmann::json summary_json(RunRecord& r, const Cell& cell) {
     j["relaxation"] = s.relaxation;
     j["skip_open"] = s.skip_open;
     j["check_every"] = s.check_every;
-    j["overlap_per_step"] = s.overlap_per_step;
+    j["overlap_per_step"] = cell.overlap_per_step();
     j["alert"] = s.alert;
     j["alert_sweep"] = s.alert_sweep;
     j["redetect"] = s.redetect;

@@ -67,7 +67,7 @@ inline nlohmann::json trajectory_settings(const Options& o) {
             {"pressure", c.pressure}, {"inertial-number", c.inertial_number}, {"strain", c.strain},
             {"strain-per-step", c.strain_per_step}, {"dt", c.dt}, {"theta", c.theta},
             {"overlap-correction", c.overlap_correction}, {"alert", c.alert}, {"alert-sweep", c.alert_sweep}, {"redetect", c.redetect}, {"tol", c.tolerance},
-            {"max-iter", c.max_iterations}, {"conjugate-gradient", c.conjugate_gradient}, {"relaxation", c.relaxation}, {"skip-open", c.skip_open}, {"check-every", c.check_every}, {"overlap-per-step", c.overlap_per_step}, {"max-strips", c.max_strips}, {"wall-mass", c.wall_mass}, {"seed", c.seed}, {"mu-s", o.mu_s},
+            {"max-iter", c.max_iterations}, {"conjugate-gradient", c.conjugate_gradient}, {"relaxation", c.relaxation}, {"skip-open", c.skip_open}, {"check-every", c.check_every}, {"overlap-per-step", o.overlap_per_step}, {"max-strips", c.max_strips}, {"wall-mass", c.wall_mass}, {"seed", c.seed}, {"mu-s", o.mu_s},
             {"mu-r", o.mu_r}, {"shape", o.shape}, {"sides", o.sides}, {"vtk-every", o.vtk_every},
             {"bulk-margin", o.bulk_margin}, {"cell", o.cell_kind},
             {"profile-classes", o.profile_classes}, {"version", gouge::version_string}};

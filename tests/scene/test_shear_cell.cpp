@@ -226,7 +226,7 @@ TEST_CASE("Shear cell settings: invalid values are refused with a sentence", "[s
 
 TEST_CASE("Shear cell settings reach the shear's step: the fixed alert turns redetection off, the test per contact", "[scene]") {
     std::vector<Pose> packing;  // the compaction's, the same bits whatever the shear's settings
-    auto shear_step = [&packing](double alert_sweep, int redetect, double overlap_per_step) {
+    auto shear_step = [&packing](double alert_sweep, int redetect, std::optional<double> overlap_per_step) {
         ShearCellSettings s;
         s.particles = 40;
         s.alert_sweep = alert_sweep;
@@ -244,13 +244,28 @@ TEST_CASE("Shear cell settings reach the shear's step: the fixed alert turns red
         cell.start_shear();
         return std::pair{cell.stepper().settings(), cell.dt()};
     };
-    const auto [defaults, h] = shear_step(1.0, 2, 0.0);
+    const auto [defaults, h] = shear_step(1.0, 2, std::nullopt);
     CHECK(defaults.alert_sweep == 1.0);
     CHECK(defaults.redetect == 2);
-    CHECK(defaults.nlgs.normal_jump == 0.0);
+    CHECK(defaults.nlgs.normal_jump == 0.0);  // disks: no test per contact unless asked
     const auto fixed = shear_step(0.0, 2, 0.0).first;  // redetection needs a swept alert: passed on as 0
     CHECK(fixed.alert_sweep == 0.0);
     CHECK(fixed.redetect == 0);
     const auto per_contact = shear_step(1.0, 2, 1e-5).first;  // ε d / h, lengths in d; one that would bind
     CHECK(per_contact.nlgs.normal_jump == Approx(1e-5 / h).epsilon(1e-12));
+
+    // polygons test every contact by default (polygon_overlap_per_step); 0 turns it off
+    auto polygon_step = [](std::optional<double> overlap_per_step) {
+        ShearCellSettings s;
+        s.particles = 40;
+        s.overlap_per_step = overlap_per_step;
+        ShearCell<RegularPolygon<4>, Coulomb> cell(s, Coulomb(0.4));
+        cell.compact();
+        cell.start_shear();
+        CHECK(cell.overlap_per_step() == overlap_per_step.value_or(polygon_overlap_per_step));
+        return std::pair{cell.stepper().settings(), cell.dt()};
+    };
+    const auto [squares, h4] = polygon_step(std::nullopt);
+    CHECK(squares.nlgs.normal_jump == Approx(polygon_overlap_per_step / h4).epsilon(1e-12));
+    CHECK(polygon_step(0.0).first.nlgs.normal_jump == 0.0);
 }

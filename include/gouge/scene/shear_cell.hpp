@@ -40,6 +40,20 @@
 
 namespace gouge {
 
+/// ε of the shear's test per contact (ShearCellSettings::overlap_per_step) for polygons: with the
+/// narrow phase's far clipped end it keeps squares' corners from landing on a side and halves their
+/// drifting overlaps, for 1.6-1.8 times the updates; octagons, 0.94-0.96 times (docs/performance.md,
+/// "The far end and the test per contact together").
+inline constexpr double polygon_overlap_per_step = 5e-4;
+
+/// ε when ShearCellSettings::overlap_per_step is unset: polygon_overlap_per_step for polygons, 0
+/// (off) for disks, whose largest overlap stays below 1 % of d without it.
+template <class S>
+constexpr double default_overlap_per_step() {
+    if constexpr (requires { S::sides; }) return polygon_overlap_per_step;
+    else return 0.0;
+}
+
 /// Parameters of a shear-cell run, in units of the nominal diameter d,
 /// the density ρ and the confining stress σ_n (time unit d √(ρ/σ_n)).
 struct ShearCellSettings {
@@ -70,9 +84,9 @@ struct ShearCellSettings {
                         ///< default, docs/performance.md, "Skipping open contacts"; the compaction: 0)
     int check_every = NlgsSettings{}.check_every;  ///< the shear's NLGS tests its tolerance on the last two sweeps
                                                    ///< of every this many (solver/nlgs.hpp; the compaction: every sweep)
-    double overlap_per_step = 0.0;  ///< ε > 0: the shear's NLGS also sweeps until no contact's own update raises its
-                                    ///< normal velocity by ε d / h or more (NlgsSettings::normal_jump); 0: off;
-                                    ///< the compaction: off
+    std::optional<double> overlap_per_step;  ///< ε > 0: the shear's NLGS also sweeps until no contact's own update
+                                             ///< raises its normal velocity by ε d / h or more (NlgsSettings::normal_jump);
+                                             ///< 0: off; unset: default_overlap_per_step<Shape>(); the compaction: off
     double wall_mass = 0.0;          ///< top wall mass (or the Lees–Edwards height's); 0: ρ L d (one layer of grains)
     double loose_fraction = 0.5;     ///< solid fraction of the random placement
     int compaction_max_steps = 20000;  ///< cap on compaction steps
@@ -99,7 +113,8 @@ struct ShearCellSettings {
         require(relaxation > 0.0 && relaxation < 2.0, "shear cell: the relaxation must lie in (0, 2)");
         require(skip_open >= 0 && skip_open <= 4096, "shear cell: skip-open must lie in 0..4096");
         require(check_every >= 1 && check_every <= 64, "shear cell: check-every must lie in 1..64");
-        require(overlap_per_step >= 0.0 && overlap_per_step <= 1.0, "shear cell: overlap-per-step must lie in [0, 1]");
+        require(!overlap_per_step || (*overlap_per_step >= 0.0 && *overlap_per_step <= 1.0),
+                "shear cell: overlap-per-step must lie in [0, 1]");
         require(alert_sweep >= 0.0 && alert_sweep <= 100.0, "shear cell: the alert sweep must lie in [0, 100]");
         require(redetect >= 0 && redetect <= 16, "shear cell: redetect must lie in 0..16");
         require(max_strips >= 4 && max_strips <= 64 && max_strips % 4 == 0,
@@ -293,6 +308,8 @@ public:
     [[nodiscard]] const Stepper& stepper() const { return *stepper_; }
     /// The settings.
     [[nodiscard]] const ShearCellSettings& settings() const { return s_; }
+    /// The shear's ε of the test per contact: the setting, or the shape's default when it is unset.
+    [[nodiscard]] double overlap_per_step() const { return s_.overlap_per_step.value_or(default_overlap_per_step<S>()); }
     /// Switches the NNCG acceleration of the shear's NLGS on or off (after start_shear).
     void set_conjugate_gradient(bool on) {
         require(stepper_.has_value(), "shear cell: set_conjugate_gradient needs start_shear first");
@@ -354,7 +371,8 @@ private:
         st.nlgs.relaxation = s_.relaxation;
         st.nlgs.skip_open = s_.skip_open;
         st.nlgs.check_every = s_.check_every;
-        st.nlgs.normal_jump = s_.overlap_per_step > 0.0 ? s_.overlap_per_step / dt_ : 0.0;  // lengths in d
+        const double eps = overlap_per_step();
+        st.nlgs.normal_jump = eps > 0.0 ? eps / dt_ : 0.0;  // lengths in d
         return st;
     }
 
