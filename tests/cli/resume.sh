@@ -29,7 +29,7 @@ for args in "--particles 80 --strain 0.04" "--particles 80 --strain 0.04 --mu-r 
             "--particles 60 --strain 0.03 --shape polygon --sides 6" \
             "--particles 80 --strain 0.04 --mu-r 0.1 --cell lees-edwards" \
             "--particles 80 --strain 0.04 --mu-r 0.1 --check-every 8 --skip-open 16" \
-            "--particles 60 --strain 0.03 --shape polygon --sides 6 --overlap-per-step 5e-4"; do
+            "--particles 60 --strain 0.03 --shape polygon --sides 6 --overlap-per-step 0"; do
   # shellcheck disable=SC2086
   "$exe" $args --quiet --checkpoint-every 40 --out "$work/a" >/dev/null || { echo "FAIL: $args"; fail=1; }
   # shellcheck disable=SC2086

@@ -212,7 +212,7 @@ void clip_and_emit(const PolygonFrame<NP>& P, const PolygonFrame<NQ>& Q, int k, 
         // reference side: the end beside the nearest point (at most 0.019 of the
         // circumscribed diameter away) holds the line that corner then meets. The far end
         // is where a grain rocking on that corner lands: without it a pair of squares
-        // turning 0.12 rad a step against each other closed 0.035 d within one step
+        // turning 0.11 rad a step against each other closed 0.035 d within one step
         // (docs/performance.md, "Contacts that close within a step").
         int order[2] = {0, 1};
         if (count == 2 && g[1] < g[0]) std::swap(order[0], order[1]);

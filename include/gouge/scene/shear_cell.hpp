@@ -41,9 +41,11 @@
 namespace gouge {
 
 /// ε of the shear's test per contact (ShearCellSettings::overlap_per_step) for polygons: with the
-/// narrow phase's far clipped end it keeps squares' corners from landing on a side and halves their
-/// drifting overlaps, for 1.6-1.8 times the updates; octagons, 0.94-0.96 times (docs/performance.md,
-/// "The far end and the test per contact together").
+/// narrow phase's far clipped end it lowers the largest overlap of squares (1000, Lees–Edwards) from
+/// 1.63-3.78 % to 1.06-1.44 % of d, for 1.6-1.8 times the updates, and of the study's triangles,
+/// pentagons and hexagons (500, walls) from 1.6-2.9 % to 0.9-1.5 %; octagons and rounder polygons
+/// change little, at 0.93-1.00 times the updates (docs/performance.md, "The far end and the test
+/// per contact together").
 inline constexpr double polygon_overlap_per_step = 5e-4;
 
 /// ε when ShearCellSettings::overlap_per_step is unset: polygon_overlap_per_step for polygons, 0
