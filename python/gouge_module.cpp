@@ -80,6 +80,7 @@ public:
     [[nodiscard]] virtual double solid_fraction() const = 0;
     [[nodiscard]] virtual double shear_rate() const = 0;
     [[nodiscard]] virtual double mean_diameter() const = 0;
+    [[nodiscard]] virtual double overlap_per_step() const = 0;
     [[nodiscard]] virtual std::size_t particles() const = 0;
     [[nodiscard]] virtual bool shearing() const = 0;
     [[nodiscard]] virtual std::string shape() const = 0;
@@ -169,6 +170,7 @@ public:
     double solid_fraction() const override { return cell_.solid_fraction(); }
     double shear_rate() const override { return cell_.shear_rate(); }
     double mean_diameter() const override { return cell_.mean_diameter(); }
+    double overlap_per_step() const override { return cell_.overlap_per_step(); }
     std::size_t particles() const override { return cell_.system().particle_count(); }
     bool shearing() const override { return cell_.shearing(); }
     std::string shape() const override { return shape_; }
@@ -391,6 +393,9 @@ PYBIND11_MODULE(gouge, m) {
         .def_property_readonly("solid_fraction", &AnyCell::solid_fraction)
         .def_property_readonly("shear_rate", &AnyCell::shear_rate)
         .def_property_readonly("mean_diameter", &AnyCell::mean_diameter)
+        .def_property_readonly("overlap_per_step", &AnyCell::overlap_per_step,
+                               "the shear's epsilon of the test per contact: the setting, or the shape's default "
+                               "(5e-4 for polygons, 0 for disks) when it is None")
         .def_property_readonly("particles", &AnyCell::particles)
         .def_property_readonly("shearing", &AnyCell::shearing)
         .def_property_readonly("shape", &AnyCell::shape)

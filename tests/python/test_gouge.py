@@ -49,6 +49,14 @@ def test_same_trajectory_as_gouge_shear_lees_edwards_squares(tmp_path):
     assert c.state_hash() == gouge_shear_hash(tmp_path, "--cell", "lees-edwards", "--shape", "polygon", "--sides", "4")
 
 
+def test_overlap_per_step_defaults_by_shape():
+    """None takes the shape's epsilon (5e-4 for polygons, 0 for disks); a value overrides it."""
+    assert gouge.ShearCellSettings().overlap_per_step is None
+    assert gouge.ShearCell(small_settings(), shape="polygon", sides=4).overlap_per_step == 5e-4
+    assert gouge.ShearCell(small_settings()).overlap_per_step == 0.0
+    assert gouge.ShearCell(small_settings(overlap_per_step=0.0), shape="polygon", sides=4).overlap_per_step == 0.0
+
+
 def test_bad_arguments_raise_with_the_message():
     with pytest.raises(ValueError, match="shape must be 'disk' or 'polygon'"):
         gouge.ShearCell(small_settings(), shape="hexagon")
