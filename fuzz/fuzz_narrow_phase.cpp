@@ -1,7 +1,9 @@
 // libFuzzer target: the narrow phase on poses and sizes taken from the fuzz
 // input, degenerate ones included (coincident centres, tiny and huge sizes,
 // touching and deeply overlapping pairs). Every contact frame must be finite,
-// its normal a unit vector, and the number of frames at most two.
+// its normal a unit vector, and the number of frames at most three for a pair
+// (ContactManifold::capacity: a separated polygon pair whose nearest features are
+// corners, docs/method.md) and at most two against a wall.
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -25,8 +27,8 @@ struct Bytes {
     }
 };
 
-void check(const gouge::ContactManifold& fp) {
-    if (fp.count < 0 || fp.count > 2) __builtin_trap();
+void check(const gouge::ContactManifold& fp, int most) {
+    if (fp.count < 0 || fp.count > most) __builtin_trap();
     for (int k = 0; k < fp.count; ++k) {
         const auto& f = fp.point[k];
         const double v[] = {f.normal.x(), f.normal.y(), f.lever_i.x(), f.lever_i.y(), f.lever_j.x(),
@@ -45,11 +47,11 @@ void pair(Bytes& b, const A& a, const B& c) {
     if (b.number(0.0, 1.0) < 0.1) pb.x = pa.x;  // coincident centres
     gouge::ContactManifold fp;
     collide(a, pa, c, pb, b.number(0.0, 0.5), fp);
-    check(fp);
+    check(fp, gouge::ContactManifold::capacity);
     gouge::ContactManifold fw;
     collide(a, pa, gouge::HorizontalWall{b.number(-3.0, 3.0), b.number(0.0, 1.0) < 0.5 ? 1.0 : -1.0, 0.0},
             b.number(0.0, 0.5), fw);
-    check(fw);
+    check(fw, 2);
 }
 
 }  // namespace
