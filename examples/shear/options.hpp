@@ -185,7 +185,7 @@ inline void finish_options(CLI::App& app, Options& o) {
         app.get_option("--redetect")->default_str("0");  // and config.toml says so
     }
     if (app.count("--overlap-per-step") == 0) {  // the shape's default, and config.toml says which
-        o.overlap_per_step = o.shape == "polygon" ? gouge::polygon_overlap_per_step : 0.0;
+        o.overlap_per_step = gouge::default_overlap_per_step(o.shape == "polygon");
         app.get_option("--overlap-per-step")->default_str(fmt::format("{}", o.overlap_per_step));
     }
     c.overlap_per_step = o.overlap_per_step;

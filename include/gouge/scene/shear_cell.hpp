@@ -50,10 +50,11 @@ inline constexpr double polygon_overlap_per_step = 5e-4;
 
 /// ε when ShearCellSettings::overlap_per_step is unset: polygon_overlap_per_step for polygons, 0
 /// (off) for disks, whose largest overlap stays below 1 % of d without it.
+constexpr double default_overlap_per_step(bool polygons) { return polygons ? polygon_overlap_per_step : 0.0; }
+/// The same for a shape policy (a polygon has `sides`).
 template <class S>
 constexpr double default_overlap_per_step() {
-    if constexpr (requires { S::sides; }) return polygon_overlap_per_step;
-    else return 0.0;
+    return default_overlap_per_step(requires { S::sides; });
 }
 
 /// Parameters of a shear-cell run, in units of the nominal diameter d,
