@@ -1,11 +1,14 @@
 // Shear-cell step benchmark: a compacted disk packing is sheared to a strain
 // of --warmup-strain, then --steps steps are timed. One contact update = one
-// local solve with its velocity exchange. Prints one CSV row per case.
+// local solve with its velocity exchange. Prints one CSV row per case, with the
+// settings in force that change the trajectory (the swept alert, the
+// redetections, the test per contact: the shape's default unless given).
 // Usage: gouge-bench-shear-step [--particles N] [--mu-r X] [--shape disk|polygon --sides 3|4|6|8] [--steps K]
-//        [--lees-edwards] [--threads T]
+//        [--lees-edwards] [--threads T] [--overlap-per-step E]
 //        [--warmup-strain G] [--commit C] [--machine M] [--header]
 #include <chrono>
 #include <iostream>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -18,6 +21,7 @@ int compaction_steps = 20000;  // cap on the (untimed) preparation
 int threads = 1;               // NLGS threads of the timed steps
 bool lees_edwards = false;     // the wall-free Lees-Edwards cell instead of the walls
 bool conjugate_gradient = false;  // NNCG-accelerated NLGS in the timed steps (the warm-up without)
+std::optional<double> overlap_per_step;  // the test per contact's epsilon; unset: the shape's default
 
 template <class S, class Law>
 void run(const std::string& shape, std::size_t n, double mu_r, Law law, int steps, double warmup,
@@ -28,6 +32,7 @@ void run(const std::string& shape, std::size_t n, double mu_r, Law law, int step
     s.threads = threads;
     s.lees_edwards = lees_edwards;
     s.compaction_tolerance = 1e-3;  // the preparation is not timed: a looser solve is enough
+    s.overlap_per_step = overlap_per_step;
     gouge::ShearCell<S, Law> cell(s, law);
     cell.compact();
     cell.start_shear();
@@ -49,11 +54,12 @@ void run(const std::string& shape, std::size_t n, double mu_r, Law law, int step
     }
     const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const double step_time = stages.total();
-    fmt::print("{},{},{},{},{},{},{:.4f},{:.3f},{:.1f},{:.1f},{:.1f},{:.4g},{:.4f},{:.4f},{:.4f},{:.4f},{:.3f},{},{}\n", commit, machine,
+    fmt::print("{},{},{},{},{},{},{:.4f},{:.3f},{:.1f},{:.1f},{:.1f},{:.4g},{:.4f},{:.4f},{:.4f},{:.4f},{:.3f},{},{},{},{},{}\n", commit, machine,
                shape, n, mu_r, steps, total, steps / total, contacts / steps, side_side / steps, iters / steps,
                double(updates) / step_time, stages.detect / step_time, stages.rows / step_time,
                stages.warm_start / step_time, stages.solve / step_time,
-               double(converged) / steps, threads, lees_edwards ? "lees-edwards" : "walls");
+               double(converged) / steps, threads, lees_edwards ? "lees-edwards" : "walls",
+               cell.settings().alert_sweep, cell.settings().redetect, cell.overlap_per_step());
     std::fflush(stdout);
 }
 
@@ -78,6 +84,8 @@ int main(int argc, char** argv) {
     app.add_flag("--lees-edwards", lees_edwards, "the wall-free Lees-Edwards cell (default: the walls)");
     app.add_flag("--conjugate-gradient", conjugate_gradient,
                  "NNCG-accelerated NLGS in the timed steps (serial, contact order; the warm-up without it)");
+    number(app, "overlap-per-step", overlap_per_step,
+           "the test per contact's epsilon (0: off; default: the shape's, 0.0005 for polygons, 0 for disks)", 0.0, 1.0);
     number(app, "compaction-steps", compaction_steps, "cap on the compaction steps of the preparation", 1, 1000000);
     gouge::bench::add_provenance(app, where);
     if (const auto status = gouge_cli::parse(app, argc, argv)) return *status;
@@ -86,7 +94,7 @@ int main(int argc, char** argv) {
     if (where.header)
         fmt::print("commit,machine,shape,particles,mu_r,steps,seconds,steps_per_second,contacts,side_side_pairs,"
                    "iterations_per_step,contact_updates_per_second,detect_fraction,rows_fraction,warm_start_fraction,solve_fraction,"
-                   "converged_fraction,threads,cell\n");
+                   "converged_fraction,threads,cell,alert_sweep,redetect,overlap_per_step\n");
     const auto N = static_cast<std::size_t>(n);
     const gouge::Coulomb coulomb(0.4);
     if (shape == "polygon") {

@@ -112,6 +112,8 @@ def read(args, material, r):
     b = j["bulk"]
     row = {"seed": args.seed, "material": material, "step": r["step"], "theta": r["theta"], "beta": r["beta"], "tol": r["tol"],
            "status": j["status"], "particles": j["particles"], "cell": j.get("cell", "walls"),
+           # the settings in force that the grid does not vary (summaries of older builds lack them: empty)
+           **{k: j.get(k, "") for k in ("alert", "alert_sweep", "redetect", "overlap_per_step")},
            "wall_seconds": j["wall_seconds"], "iterations_per_step": j["iterations_per_step"],
            "max_overlap": j["max_overlap"], "natural_map_error": j["natural_map_error"]["mean"],
            "cost_updates_per_strain": j["contact_updates_per_second"] * j["step_seconds"] / max(j["strain"], 1e-12)}

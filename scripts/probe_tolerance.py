@@ -19,7 +19,9 @@ solver setting (--relaxation: the over-relaxation ω of the probe's NLGS;
 With --state FILE the prepared state is kept in FILE and, when FILE exists,
 read from it instead of shearing again (it must come from the same MATERIAL,
 --particles and cell: the load refuses another cell), so that several
-settings are probed on one state. The preparation uses the cell's defaults.
+settings are probed on one state. The preparation uses the cell's defaults;
+so does the probe where no option is named (the swept alert, the redetections
+and the shape's test per contact, recorded in the JSON line).
 """
 import argparse
 import json
@@ -116,7 +118,9 @@ def main():
     print(json.dumps({
         "material": a.material, "cell": "walls" if a.walls else "lees-edwards", "particles": a.particles,
         "strain": a.strain, "strain_per_step": a.strain_per_step, "prepare_tol": a.prepare_tol, "prepare_cap": a.prepare_cap, "tol": a.tol,
-        "cap": a.cap, "relaxation": a.relaxation, "skip_open": a.skip_open, "check_every": a.check_every, "threads": a.threads, "max_strips": a.max_strips, "steps": a.steps, "converged_fraction": sum(bool(r["converged"]) for r in reports) / a.steps,
+        "cap": a.cap, "relaxation": a.relaxation, "skip_open": a.skip_open, "check_every": a.check_every, "threads": a.threads, "max_strips": a.max_strips,
+        "alert_sweep": gouge.ShearCellSettings().alert_sweep, "redetect": gouge.ShearCellSettings().redetect,
+        "overlap_per_step": probe.overlap_per_step, "steps": a.steps, "converged_fraction": sum(bool(r["converged"]) for r in reports) / a.steps,
         "mean_iterations": sum(its) / a.steps, "median_iterations": sorted(its)[len(its) // 2],
         "max_iterations": max(its), "mean_updates": sum(r["updates_per_step"] for r in reports) / a.steps, "capped_steps": sum(i >= a.cap for i in its),
         "mean_natural_map_error": sum(r["natural_map_error"] for r in reports) / a.steps,
