@@ -83,12 +83,18 @@ int run(const Options& o, Law law) {
             std::string saved;
             a.get(saved);
             const auto then = nlohmann::json::parse(saved);
-            for (const auto& [key, value] : fingerprint.items()) {
-                const nlohmann::json was = then.contains(key) ? then[key] : value_before_the_option(key);
-                if (was != value)
+            for (const bool revisions : {false, true})  // the options first: they explain a revision's difference
+                for (const auto& [key, value] : fingerprint.items()) {
+                    if (is_library_revision(key) != revisions) continue;
+                    const nlohmann::json was = then.contains(key) ? then[key] : value_before_the_option(key, then);
+                    if (was == value) continue;
+                    if (revisions)
+                        throw gouge_cli::UsageError(fmt::format(
+                            "--resume: the checkpoint's {} are of revision {}, this gouge-shear's of revision {}: its "
+                            "trajectory would not continue (start the run again)", key, was.dump(), value.dump()));
                     throw gouge_cli::UsageError(fmt::format("--resume: the checkpoint was written with --{} {}, not {}", key,
                                                             was.is_null() ? "(unset)" : was.dump(), value.dump()));
-            }
+                }
             for (const auto& [key, value] : then.items())  // an option this program does not know
                 if (!fingerprint.contains(key))
                     throw gouge_cli::UsageError(fmt::format("--resume: the checkpoint was written with --{} {}, an option "

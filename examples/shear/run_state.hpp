@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "gouge/collide/polygon_polygon.hpp"
 #include "gouge/solver/step_report.hpp"
 #include "gouge/version.hpp"
 #include "shear/options.hpp"
@@ -70,12 +71,18 @@ inline nlohmann::json trajectory_settings(const Options& o) {
             {"max-iter", c.max_iterations}, {"conjugate-gradient", c.conjugate_gradient}, {"relaxation", c.relaxation}, {"skip-open", c.skip_open}, {"check-every", c.check_every}, {"overlap-per-step", o.overlap_per_step}, {"max-strips", c.max_strips}, {"wall-mass", c.wall_mass}, {"seed", c.seed}, {"mu-s", o.mu_s},
             {"mu-r", o.mu_r}, {"shape", o.shape}, {"sides", o.sides}, {"vtk-every", o.vtk_every},
             {"bulk-margin", o.bulk_margin}, {"cell", o.cell_kind},
-            {"profile-classes", o.profile_classes}, {"version", gouge::version_string}};
+            {"profile-classes", o.profile_classes}, {"version", gouge::version_string},
+            {"polygon-contacts", o.shape == "polygon" ? nlohmann::json(gouge::polygon_contact_revision) : nlohmann::json()}};
 }
 
+/// The fingerprint's keys that are not options: what the library did, not what it was told.
+inline bool is_library_revision(const std::string& key) { return key == "polygon-contacts"; }
+
 /// The value of a trajectory setting added after checkpoints were first written, for a
-/// checkpoint written before it (whose fingerprint lacks the key); null for the others.
-inline nlohmann::json value_before_the_option(const std::string& key) {
+/// checkpoint written before it (whose fingerprint `then` lacks the key); null for the others.
+inline nlohmann::json value_before_the_option(const std::string& key, const nlohmann::json& then) {
+    if (key == "polygon-contacts")  // polygon contacts before the far end (revision 1); none for disks
+        return then.value("shape", std::string()) == "polygon" ? nlohmann::json(1) : nlohmann::json();
     if (key == "check-every") return 1;  // every sweep was tested
     if (key == "alert-sweep") return 0.0;  // the fixed alert
     if (key == "redetect") return 0;

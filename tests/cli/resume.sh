@@ -116,14 +116,24 @@ open(dst, "wb").write(head + struct.pack("<Q", len(payload)) + payload + struct.
 PY
 }
 mkdir -p "$work/old" "$work/alien"
-fingerprint "$work/good.bin" "$work/old/checkpoint.bin" 'del j["check-every"]'
+fingerprint "$work/good.bin" "$work/old/checkpoint.bin" 'del j["check-every"]; del j["polygon-contacts"]'
 refuse "checkpoint was written with --check-every 1, not 4" --particles 60 --strain 0.03 --check-every 4 \
   --out "$work/old" --resume
 if "$exe" --particles 60 --strain 0.03 --quiet --out "$work/old" --resume >/dev/null 2>&1; then
-  echo "ok   a checkpoint without check-every resumes as --check-every 1"
+  echo "ok   a disk checkpoint without check-every and polygon-contacts resumes as --check-every 1"
 else
   echo "FAIL: a checkpoint without check-every did not resume"; fail=1
 fi
+# a polygon checkpoint of before the polygon contacts' revision 2 (its fingerprint without the key) is refused;
+# a disk checkpoint resumed as polygons is refused by its options, named before any revision
+"$exe" --particles 60 --strain 0.03 --shape polygon --sides 6 --quiet --out "$work/p" --stop-after-steps 20 >/dev/null 2>&1
+mkdir -p "$work/oldpoly" "$work/disk"
+cp "$work/good.bin" "$work/disk/checkpoint.bin"
+fingerprint "$work/p/checkpoint.bin" "$work/oldpoly/checkpoint.bin" 'del j["polygon-contacts"]'
+refuse "checkpoint's polygon-contacts are of revision 1, this gouge-shear's of revision 2" --particles 60 --strain 0.03 \
+  --shape polygon --sides 6 --out "$work/oldpoly" --resume
+refuse "checkpoint was written with --overlap-per-step 0.0, not 0.0005" --particles 60 --strain 0.03 \
+  --shape polygon --sides 6 --out "$work/disk" --resume
 fingerprint "$work/good.bin" "$work/alien/checkpoint.bin" 'j["frobnicate"] = 3'
 refuse "checkpoint was written with --frobnicate 3, an option this gouge-shear does not have" --particles 60 \
   --strain 0.03 --out "$work/alien" --resume

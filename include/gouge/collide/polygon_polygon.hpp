@@ -30,6 +30,11 @@
 
 namespace gouge {
 
+/// The revision of the polygon contacts that this narrow phase finds, raised
+/// whenever a change moves polygon trajectories (a checkpoint of another
+/// revision does not continue its run): 2 from the far end of step 4.
+inline constexpr int polygon_contact_revision = 2;
+
 namespace detail {
 
 /// Vertices and outward side normals of a regular polygon at a pose.
