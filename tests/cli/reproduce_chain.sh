@@ -78,3 +78,35 @@ for stem in ("particles", "contacts"):
             assert n == want * comp, (stem, a.get("Name"), n, want, comp)
 print("chain ok:", len(rows), "points,", len(frames), "VTK frames")
 PY
+# The bulk PDF's errors reach results.csv and points.csv as numbers. The toy's bulk fits have none (null,
+# which the check above can only compare with nan), so a copy of its runs gets numbers in their place and is
+# collected again.
+inj="$out/injected"; rm -rf "$inj"; mkdir -p "$inj"; cp -r "$out/cases" "$inj/"
+cat > "$out/bulk_sem.py" <<'PY'
+import csv, glob, json, math, os, sys
+out, mode = sys.argv[1], sys.argv[2]
+paths = sorted(glob.glob(os.path.join(out, "cases", "*", "summary.json")))
+assert len(paths) == 3, paths
+want = {os.path.basename(os.path.dirname(p)): {"alpha": 1.0 + k, "alpha_sem": 0.01 * (k + 1),
+                                               "beta": 2.0 + k, "beta_sem": 0.02 * (k + 1)}
+        for k, p in enumerate(paths)}
+if mode == "inject":
+    for p in paths:
+        s = json.load(open(p))
+        s["bulk"]["pdf"].update(want[os.path.basename(os.path.dirname(p))])
+        json.dump(s, open(p, "w"))
+    sys.exit(0)
+for f in ("results.csv", "points.csv"):
+    rows = list(csv.DictReader(open(os.path.join(out, f))))
+    assert len(rows) == 3, (f, rows)
+    for r in rows:
+        name = r["case"] if f == "results.csv" else \
+            ("disks_mur" + r["mu_r"] if r["set"] == "disks" else f"polygons_ns{int(r['sides']):02d}") + "_seed1"
+        for k, v in want[name].items():
+            assert math.isclose(float(r["bulk_" + k]), v, rel_tol=1e-12), (f, name, k, r["bulk_" + k], v)
+print("bulk PDF errors collected:", {n: (w["alpha_sem"], w["beta_sem"]) for n, w in want.items()})
+PY
+"$py" "$out/bulk_sem.py" "$inj" inject
+"$bin/gouge-reproduce" --out "$inj" --particles 80 --strain 0.05 --seeds 1 --mu-r 0,0.05 --sides 8 --collect \
+  | grep -q "collected 3 of 3 runs"
+"$py" "$out/bulk_sem.py" "$inj" check
