@@ -85,7 +85,8 @@ int main(int argc, char** argv) {
     app.add_flag("--conjugate-gradient", conjugate_gradient,
                  "NNCG-accelerated NLGS in the timed steps (serial, contact order; the warm-up without it)");
     number(app, "overlap-per-step", overlap_per_step,
-           "the test per contact's epsilon (0: off; default: the shape's, 0.0005 for polygons, 0 for disks)", 0.0, 1.0);
+           fmt::format("the test per contact's epsilon (0: off; default: the shape's, {} for polygons, 0 for disks)",
+                       gouge::polygon_overlap_per_step), 0.0, 1.0);
     number(app, "compaction-steps", compaction_steps, "cap on the compaction steps of the preparation", 1, 1000000);
     gouge::bench::add_provenance(app, where);
     if (const auto status = gouge_cli::parse(app, argc, argv)) return *status;

@@ -132,7 +132,7 @@ cp "$work/good.bin" "$work/disk/checkpoint.bin"
 fingerprint "$work/p/checkpoint.bin" "$work/oldpoly/checkpoint.bin" 'del j["polygon-contacts"]'
 refuse "checkpoint's polygon-contacts are of revision 1, this gouge-shear's of revision 2" --particles 60 --strain 0.03 \
   --shape polygon --sides 6 --out "$work/oldpoly" --resume
-refuse "checkpoint was written with --overlap-per-step 0.0, not 0.0005" --particles 60 --strain 0.03 \
+refuse "checkpoint was written with --shape \"disk\", not \"polygon\"" --particles 60 --strain 0.03 --overlap-per-step 0 \
   --shape polygon --sides 6 --out "$work/disk" --resume
 fingerprint "$work/good.bin" "$work/alien/checkpoint.bin" 'j["frobnicate"] = 3'
 refuse "checkpoint was written with --frobnicate 3, an option this gouge-shear does not have" --particles 60 \
