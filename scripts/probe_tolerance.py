@@ -21,7 +21,7 @@ read from it instead of shearing again (it must come from the same MATERIAL,
 --particles and cell: the load refuses another cell), so that several
 settings are probed on one state. The preparation uses the cell's defaults;
 so does the probe where no option is named (the swept alert, the redetections
-and the shape's test per contact, recorded in the JSON line).
+and the shape's test per contact, recorded in the JSON line from the probe's own settings).
 """
 import argparse
 import json
@@ -119,7 +119,7 @@ def main():
         "material": a.material, "cell": "walls" if a.walls else "lees-edwards", "particles": a.particles,
         "strain": a.strain, "strain_per_step": a.strain_per_step, "prepare_tol": a.prepare_tol, "prepare_cap": a.prepare_cap, "tol": a.tol,
         "cap": a.cap, "relaxation": a.relaxation, "skip_open": a.skip_open, "check_every": a.check_every, "threads": a.threads, "max_strips": a.max_strips,
-        "alert_sweep": gouge.ShearCellSettings().alert_sweep, "redetect": gouge.ShearCellSettings().redetect,
+        "alert_sweep": probe.settings.alert_sweep, "redetect": probe.settings.redetect,
         "overlap_per_step": probe.overlap_per_step, "steps": a.steps, "converged_fraction": sum(bool(r["converged"]) for r in reports) / a.steps,
         "mean_iterations": sum(its) / a.steps, "median_iterations": sorted(its)[len(its) // 2],
         "max_iterations": max(its), "mean_updates": sum(r["updates_per_step"] for r in reports) / a.steps, "capped_steps": sum(i >= a.cap for i in its),
